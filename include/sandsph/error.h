@@ -1,0 +1,43 @@
+/* Loud, early failure: every message names rank, file, function and line. */
+#ifndef SANDSPH_ERROR_H
+#define SANDSPH_ERROR_H
+
+#include <stddef.h>
+#include <stdlib.h>
+
+/* Exit codes of the program (documented in docs/cli.md). */
+enum sph_exit {
+  sph_exit_ok = 0,
+  sph_exit_failed_run = 1, /* numerical blow-up, I/O failure, internal error */
+  sph_exit_bad_input = 2   /* config or command line rejected before any work */
+};
+
+/* Internal or run-time failure: prints "[rank] file:func():line: msg" and
+ * aborts every rank (MPI_Abort) so no rank waits for one that died. */
+#define sph_error(...) sph_error_at(__FILE__, __func__, __LINE__, __VA_ARGS__)
+/* Informational line on stdout, rank 0 only unless sph_message_all. */
+#define sph_message(...) sph_message_at(0, __VA_ARGS__)
+#define sph_message_all(...) sph_message_at(1, __VA_ARGS__)
+
+_Noreturn void sph_error_at(const char *file, const char *func, int line,
+                            const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+void sph_message_at(int all_ranks, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+
+/* Set by the program: when quiet, sph_message prints nothing. */
+void sph_set_quiet(int quiet);
+int sph_rank(void);
+int sph_nranks(void);
+
+/* Checked allocation: never returns NULL. */
+#define sph_malloc(n) sph_malloc_at(__FILE__, __func__, __LINE__, (n))
+#define sph_calloc(n, s) sph_calloc_at(__FILE__, __func__, __LINE__, (n), (s))
+#define sph_realloc(p, n) sph_realloc_at(__FILE__, __func__, __LINE__, (p), (n))
+void *sph_malloc_at(const char *file, const char *func, int line, size_t n);
+void *sph_calloc_at(const char *file, const char *func, int line, size_t n,
+                    size_t s);
+void *sph_realloc_at(const char *file, const char *func, int line, void *p,
+                     size_t n);
+
+#endif

@@ -1,0 +1,56 @@
+project('sandsph', 'c',
+  version: '0.1.0',
+  license: 'GPL-3.0-or-later',
+  meson_version: '>= 0.63',
+  default_options: ['buildtype=release', 'c_std=c11', 'warning_level=2',
+                    'b_ndebug=if-release'])
+
+cc = meson.get_compiler('c')
+
+# ---- dependencies: all found here, in one place -------------------------
+mpi_dep = dependency('mpi', language: 'c')
+omp_dep = dependency('openmp')
+inih_dep = dependency('inih')
+m_dep = cc.find_library('m')
+hdf5_dep = dependency('hdf5', language: 'c')
+if cc.get_define('H5_HAVE_PARALLEL', prefix: '#include <H5pubconf.h>',
+                 dependencies: [hdf5_dep, mpi_dep]) == ''
+  error('HDF5 was found but it is the serial build: sandsph needs parallel HDF5 ' +
+        '(Debian: apt-get install libhdf5-openmpi-dev)')
+endif
+
+# hypre ships no pkg-config file on Debian: find the library and headers.
+hypre_dep = dependency('HYPRE', required: false)
+if not hypre_dep.found()
+  hypre_lib = cc.find_library('HYPRE', required: get_option('hypre'))
+  if hypre_lib.found()
+    hypre_inc = include_directories('/usr/include/hypre', is_system: true)
+    hypre_dep = declare_dependency(dependencies: hypre_lib,
+                                   include_directories: hypre_inc)
+  endif
+endif
+
+add_project_arguments('-D_POSIX_C_SOURCE=200809L', '-D_DEFAULT_SOURCE',
+                      language: 'c')
+if get_option('buildtype') == 'release'
+  add_project_arguments(cc.get_supported_arguments(['-fno-math-errno']),
+                        language: 'c')
+endif
+
+conf = configuration_data()
+conf.set_quoted('SANDSPH_VERSION', meson.project_version())
+conf.set('SANDSPH_HAVE_HYPRE', hypre_dep.found() ? 1 : 0)
+vcs = vcs_tag(input: 'src/version.h.in', output: 'version.h',
+              command: ['git', 'describe', '--always', '--dirty', '--tags'],
+              fallback: meson.project_version())
+configure_file(output: 'sandsph_config.h', configuration: conf)
+
+inc = include_directories('include', '.')
+deps = [mpi_dep, omp_dep, inih_dep, m_dep, hdf5_dep]
+if hypre_dep.found()
+  deps += hypre_dep
+endif
+
+subdir('src')
+subdir('tests')
+subdir('benchmarks')

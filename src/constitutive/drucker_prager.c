@@ -1,0 +1,111 @@
+/* Elastic-perfectly plastic Drucker-Prager, closed-form return mapping.
+ *
+ * Conventions: tension positive, Voigt order xx yy zz xy yz xz with tensor
+ * (not engineering) shear components, so every tensor norm counts the three
+ * shear entries twice. p = tr(sigma)/3, s = sigma - p I, ||s|| = sqrt(s:s).
+ *
+ *   F = ||s|| + alpha_phi p - k,      Q = ||s|| + alpha_psi p.
+ *
+ * Return (perfect plasticity, isotropic elasticity): the flow direction
+ * n + alpha_psi/3 I with n = s_tr/||s_tr|| maps through C to
+ * 2G n + K alpha_psi I, so s keeps the direction of s_tr and the consistency
+ * F = 0 is linear in the multiplier:
+ *   dgamma = F_tr / (2G + K alpha_phi alpha_psi),
+ *   s = s_tr (1 - 2G dgamma/||s_tr||),  p = p_tr - K alpha_psi dgamma.
+ * If 2G dgamma > ||s_tr|| the deviator would flip sign: the state goes to
+ * the apex p = k/alpha_phi, s = 0. With alpha_phi = 0 (phi = 0) there is no
+ * apex and the cone return is always valid (2G dgamma = ||s_tr|| - k). */
+#include "sandsph/drucker_prager.h"
+
+#include <math.h>
+
+#include "sandsph/error.h"
+
+static const double deg = M_PI / 180.0;
+
+void dp_params_from_mohr_coulomb(struct dp_params *p, double young,
+                                 double poisson, double friction_deg,
+                                 double dilation_deg, double cohesion,
+                                 int match) {
+  if (!(young > 0.0) || !(poisson > -1.0 && poisson < 0.5))
+    sph_error("elastic constants out of range: E = %g Pa, nu = %g", young,
+              poisson);
+  if (!(friction_deg >= 0.0 && friction_deg < 90.0) ||
+      !(dilation_deg >= 0.0 && dilation_deg < 90.0) || !(cohesion >= 0.0))
+    sph_error("Mohr-Coulomb parameters out of range: phi = %g deg, "
+              "psi = %g deg, c = %g Pa", friction_deg, dilation_deg, cohesion);
+  p->K = young / (3.0 * (1.0 - 2.0 * poisson));
+  p->G = young / (2.0 * (1.0 + poisson));
+  const double phi = friction_deg * deg, psi = dilation_deg * deg;
+  const double s6 = sqrt(6.0);
+  if (match == sph_dp_plane_strain) {
+    /* DP and MC give the same limit in plane strain with d_zz^p = 0. */
+    const double tf = tan(phi), tp = tan(psi);
+    const double df = sqrt(3.0 + 4.0 * tf * tf);
+    p->alpha_phi = s6 * tf / df;
+    p->k = s6 * cohesion / df;
+    p->alpha_psi = s6 * tp / sqrt(3.0 + 4.0 * tp * tp);
+  } else if (match == sph_dp_compression_cone) {
+    /* Outer cone: touches the MC pyramid on the compression meridian. */
+    const double sf = sin(phi), sp = sin(psi);
+    p->alpha_phi = 2.0 * s6 * sf / (3.0 - sf);
+    p->k = 2.0 * s6 * cohesion * cos(phi) / (3.0 - sf);
+    p->alpha_psi = 2.0 * s6 * sp / (3.0 - sp);
+  } else {
+    sph_error("unknown Drucker-Prager match %d", match);
+  }
+}
+
+double dp_yield(const struct dp_params *p, const double sig[6]) {
+  const double pm = (sig[0] + sig[1] + sig[2]) * (1.0 / 3.0);
+  const double s0 = sig[0] - pm, s1 = sig[1] - pm, s2 = sig[2] - pm;
+  const double ns = sqrt(s0 * s0 + s1 * s1 + s2 * s2 +
+                         2.0 * (sig[3] * sig[3] + sig[4] * sig[4] +
+                                sig[5] * sig[5]));
+  return ns + p->alpha_phi * pm - p->k;
+}
+
+int dp_update(const struct dp_params *p, double sig[6], const double deps[6],
+              double *deps_p_norm) {
+  const double K = p->K, G2 = 2.0 * p->G;
+  /* Elastic trial: p_tr and s_tr directly (deviator of deps is separate). */
+  const double tr = deps[0] + deps[1] + deps[2];
+  const double em = tr * (1.0 / 3.0);
+  const double pt = (sig[0] + sig[1] + sig[2]) * (1.0 / 3.0) + K * tr;
+  double s[6];
+  {
+    const double pn = (sig[0] + sig[1] + sig[2]) * (1.0 / 3.0);
+    for (int i = 0; i < 3; i++) s[i] = sig[i] - pn + G2 * (deps[i] - em);
+    for (int i = 3; i < 6; i++) s[i] = sig[i] + G2 * deps[i];
+  }
+  const double ns2 = s[0] * s[0] + s[1] * s[1] + s[2] * s[2] +
+                     2.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]);
+  const double ns = sqrt(ns2);
+  const double ft = ns + p->alpha_phi * pt - p->k;
+
+  if (ft <= 0.0) {
+    for (int i = 0; i < 3; i++) sig[i] = s[i] + pt;
+    for (int i = 3; i < 6; i++) sig[i] = s[i];
+    *deps_p_norm = 0.0;
+    return dp_elastic;
+  }
+
+  const double dg = ft / (G2 + K * p->alpha_phi * p->alpha_psi);
+  const double ds = G2 * dg; /* ||s_tr|| - ||s|| on the cone */
+  if (ds <= ns || !(p->alpha_phi > 0.0)) {
+    const double scale = 1.0 - ds / ns;
+    const double pc = pt - K * p->alpha_psi * dg;
+    for (int i = 0; i < 3; i++) sig[i] = s[i] * scale + pc;
+    for (int i = 3; i < 6; i++) sig[i] = s[i] * scale;
+    *deps_p_norm = dg * sqrt(1.0 + p->alpha_psi * p->alpha_psi * (1.0 / 3.0));
+    return dp_cone;
+  }
+
+  /* Apex: all of s_tr and p_tr - p_apex are plastic. */
+  const double pa = p->k / p->alpha_phi;
+  const double dv = pt - pa;
+  sig[0] = sig[1] = sig[2] = pa;
+  sig[3] = sig[4] = sig[5] = 0.0;
+  *deps_p_norm = sqrt(ns2 / (G2 * G2) + dv * dv / (3.0 * K * K));
+  return dp_apex;
+}

@@ -1,0 +1,42 @@
+/* Symplectic Euler: v <- v + dt a, x <- x + dt v (new v); density and
+ * stress by forward Euler from the rates of the same step. Stress: trial
+ * elastic increment, Drucker-Prager return, then the Jaumann rotation. */
+#include <math.h>
+
+#include "sandsph/drucker_prager.h"
+#include "sandsph/error.h"
+#include "sandsph/simulation.h"
+
+void integrate_advance(struct sph_sim *s, size_t begin, size_t end) {
+  struct sph_particles *p = &s->p;
+  const double dt = s->dt;
+  const double rmin = s->cfg.density_min, rmax = s->cfg.density_max;
+#pragma omp parallel for schedule(static)
+  for (size_t i = begin; i < end; i++) {
+    if (p->kind[i] != sph_kind_soil) continue;
+    const struct sph_material *m = &s->mat[p->material[i]];
+    p->v[0][i] += dt * p->a[0][i];
+    p->v[1][i] += dt * p->a[1][i];
+    p->x[0][i] += dt * p->v[0][i];
+    p->x[1][i] += dt * p->v[1][i];
+    double rho = p->rho[i] + dt * p->drho[i];
+    if (rho < rmin * m->rho0) rho = rmin * m->rho0;
+    if (rho > rmax * m->rho0) rho = rmax * m->rho0;
+    p->rho[i] = rho;
+    const double l00 = p->l[0][i], l01 = p->l[1][i], l10 = p->l[2][i], l11 = p->l[3][i];
+    const double deps[6] = {dt * l00, dt * l11, 0.0, dt * 0.5 * (l01 + l10), 0.0, 0.0};
+    double sig[6];
+    for (int q = 0; q < 6; q++) sig[q] = p->sig[q][i];
+    double dep = 0.0;
+    dp_update(&m->dp, sig, deps, &dep);
+    /* Jaumann: sigma += dt (w sigma - sigma w), w_xy = (l_xy - l_yx)/2 */
+    const double w = 0.5 * (l01 - l10) * dt;
+    const double sxx = sig[S_XX], syy = sig[S_YY], sxy = sig[S_XY];
+    sig[S_XX] = sxx + 2.0 * w * sxy;
+    sig[S_YY] = syy - 2.0 * w * sxy;
+    sig[S_XY] = sxy + w * (syy - sxx);
+    for (int q = 0; q < 6; q++) p->sig[q][i] = sig[q];
+    p->eps_p[i] += dep;
+    p->dplastic[i] = dep / dt;
+  }
+}

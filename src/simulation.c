@@ -1,0 +1,236 @@
+/* A run: set-up, the explicit step, and the push stage with its output
+ * cadence. The geostatic stage is in geostatic.c. */
+#include "sandsph/simulation.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "sandsph/error.h"
+#include "sandsph/output.h"
+#include "sandsph/progress.h"
+
+static void walls_init(struct sph_sim *s) {
+  const struct sph_config *c = &s->cfg;
+  const double cx = 0.5 * (c->domain[0] + c->domain[1]), cy = 0.5 * (c->domain[2] + c->domain[3]);
+  s->nwalls = c->nwalls;
+  for (int w = 0; w < c->nwalls; w++) {
+    const struct sph_wall_config *wc = &c->walls[w];
+    struct sph_wall *rw = &s->walls[w];
+    memset(rw, 0, sizeof *rw);
+    rw->velocity[0] = wc->velocity[0];
+    rw->velocity[1] = wc->velocity[1];
+    rw->ramp_time = wc->ramp_time;
+    rw->slip = wc->slip;
+    rw->mobile = wc->velocity[0] != 0.0 || wc->velocity[1] != 0.0;
+    if (wc->shape == sph_shape_box) {
+      double bw = wc->box[1] - wc->box[0], bh = wc->box[3] - wc->box[2];
+      if (bw >= bh) rw->normal[1] = cy > 0.5 * (wc->box[2] + wc->box[3]) ? 1.0 : -1.0;
+      else rw->normal[0] = cx > 0.5 * (wc->box[0] + wc->box[1]) ? 1.0 : -1.0;
+    } else {
+      double tx = wc->segment[2] - wc->segment[0], ty = wc->segment[3] - wc->segment[1];
+      double len = sqrt(tx * tx + ty * ty);
+      double nx = -ty / len, ny = tx / len; /* left side; soil is opposite */
+      if (wc->side == sph_wall_side_right) { nx = -nx; ny = -ny; }
+      rw->normal[0] = -nx;
+      rw->normal[1] = -ny;
+    }
+  }
+}
+
+int simulation_init(struct sph_sim *s, const struct sph_config *cfg, MPI_Comm comm, int quiet) {
+  memset(s, 0, sizeof *s);
+  s->cfg = *cfg;
+  s->comm = comm;
+  s->quiet = quiet;
+  MPI_Comm_rank(comm, &s->rank);
+  MPI_Comm_size(comm, &s->nranks);
+  particles_init(&s->p);
+  s->nmat = cfg->nmaterials;
+  s->c_max = 0.0;
+  for (int m = 0; m < cfg->nmaterials; m++) {
+    const struct sph_material_config *mc = &cfg->materials[m];
+    struct sph_material *mat = &s->mat[m];
+    dp_params_from_mohr_coulomb(&mat->dp, mc->young, mc->poisson, mc->friction, mc->dilation,
+                                mc->cohesion, mc->dp_match);
+    mat->rho0 = mc->density;
+    mat->c_p = sqrt((mat->dp.K + 4.0 * mat->dp.G / 3.0) / mc->density);
+    if (mat->c_p > s->c_max) s->c_max = mat->c_p;
+  }
+  s->spacing = cfg->spacing;
+  s->h = cfg->h_over_spacing * cfg->spacing;
+  kernel_init(&s->kern, cfg->kernel, 2, s->h);
+  const double tilt = cfg->gravity_tilt * M_PI / 180.0;
+  s->g[0] = cfg->gravity * sin(tilt);
+  s->g[1] = -cfg->gravity * cos(tilt);
+  s->wall_rho = cfg->materials[0].density;
+  s->skin = s->kern.support * cfg->neighbour_skin;
+  grid_init(&s->grid, cfg->domain, s->kern.support + s->skin, cfg->periodic_x);
+  walls_init(s);
+  int nerr = 0;
+  scene_build(s, &nerr);
+  if (nerr) return nerr;
+  halo_rebuild(s);
+  double ylo = 1e300, yhi = -1e300;
+  for (size_t i = sim_owned_begin(s); i < sim_owned_end(s); i++)
+    if (s->p.kind[i] == sph_kind_soil) {
+      if (s->p.x[1][i] < ylo) ylo = s->p.x[1][i];
+      if (s->p.x[1][i] > yhi) yhi = s->p.x[1][i];
+    }
+  yhi = -yhi;
+  MPI_Allreduce(MPI_IN_PLACE, &ylo, 1, MPI_DOUBLE, MPI_MIN, comm);
+  MPI_Allreduce(MPI_IN_PLACE, &yhi, 1, MPI_DOUBLE, MPI_MIN, comm);
+  s->domain_height = -yhi - ylo + s->spacing;
+  s->stage = cfg->geostatic_enabled ? sph_stage_geostatic : sph_stage_push;
+  walls_set_motion(s, 0.0, &s->shortening);
+  return 0;
+}
+
+void simulation_free(struct sph_sim *s) {
+  particles_free(&s->p);
+  grid_free(&s->grid);
+  halo_free(&s->halo);
+  free(s->col_bounds);
+  s->col_bounds = NULL;
+}
+
+/* A NaN, an Inf or a particle outside the domain stops every rank with the
+ * step, the particle and the reason. */
+static void check_state(struct sph_sim *s) {
+  const struct sph_particles *p = &s->p;
+  const double *dom = s->cfg.domain;
+  for (size_t i = sim_owned_begin(s); i < sim_owned_end(s); i++) {
+    if (p->kind[i] != sph_kind_soil) continue;
+    const char *why = NULL;
+    double sum = p->x[0][i] + p->x[1][i] + p->v[0][i] + p->v[1][i] + p->rho[i] +
+                 p->sig[S_XX][i] + p->sig[S_YY][i] + p->sig[S_ZZ][i] + p->sig[S_XY][i];
+    if (!isfinite(sum)) why = "a NaN or Inf in its position, velocity, density or stress";
+    else if (p->x[1][i] < dom[2] || p->x[1][i] > dom[3] ||
+             (!s->cfg.periodic_x && (p->x[0][i] < dom[0] || p->x[0][i] > dom[1])))
+      why = "it left the domain";
+    if (why)
+      sph_error("numerical blow-up at step %ld (t = %g s, dt = %g s): particle %lld at "
+                "(%g, %g) with velocity (%g, %g) m/s: %s. Reduce [time] cfl or check "
+                "the scene.", s->total_steps, s->time, s->dt, (long long)p->gid[i],
+                p->x[0][i], p->x[1][i], p->v[0][i], p->v[1][i], why);
+  }
+}
+
+void simulation_step(struct sph_sim *s) {
+  struct sph_particles *p = &s->p;
+  double t0 = MPI_Wtime();
+  halo_exchange(s, halo_state);
+  double t1 = MPI_Wtime();
+  const size_t b = sim_owned_begin(s), e = sim_owned_end(s);
+  walls_extrapolate(s, b, e);
+  double t2 = MPI_Wtime();
+  halo_exchange(s, halo_walls);
+  double t3 = MPI_Wtime();
+  s->dt = timestep_compute(s);
+  sph_rates_compute(s, b, e);
+  integrate_advance(s, b, e);
+  if (s->stage == sph_stage_push) s->time += s->dt;
+  walls_set_motion(s, s->time, &s->shortening);
+  /* maxima for the next step and the rebuild test */
+  double mx[3] = {0, 0, 0};
+  for (size_t i = b; i < e; i++) {
+    double dx = p->x[0][i] - p->xr[0][i], dy = p->x[1][i] - p->xr[1][i];
+    double d2 = dx * dx + dy * dy;
+    if (d2 > mx[0]) mx[0] = d2;
+    if (p->kind[i] != sph_kind_soil) continue;
+    double v2 = p->v[0][i] * p->v[0][i] + p->v[1][i] * p->v[1][i];
+    double a2 = p->a[0][i] * p->a[0][i] + p->a[1][i] * p->a[1][i];
+    if (v2 > mx[1]) mx[1] = v2;
+    if (a2 > mx[2]) mx[2] = a2;
+  }
+  check_state(s);
+  double t4 = MPI_Wtime();
+  MPI_Allreduce(MPI_IN_PLACE, mx, 3, MPI_DOUBLE, MPI_MAX, s->comm);
+  s->v_max = sqrt(mx[1]);
+  s->a_max = sqrt(mx[2]);
+  s->step++;
+  s->total_steps++;
+  double t5 = MPI_Wtime();
+  if (2.0 * sqrt(mx[0]) >= s->skin) halo_rebuild(s);
+  double t6 = MPI_Wtime();
+  s->t_halo += (t1 - t0) + (t3 - t2) + (t5 - t4);
+  s->t_compute += (t2 - t1) + (t4 - t3);
+  s->t_rebuild += t6 - t5;
+}
+
+static int push_done(const struct sph_sim *s, long max_steps) {
+  const struct sph_config *c = &s->cfg;
+  if (max_steps > 0 && s->step >= max_steps) return 1;
+  if (c->max_steps > 0 && s->step >= c->max_steps) return 1;
+  if (c->shortening > 0 && s->shortening >= c->shortening) return 1;
+  if (c->end_time > 0 && s->time >= c->end_time) return 1;
+  return 0;
+}
+
+static double push_fraction(const struct sph_sim *s, long max_steps) {
+  const struct sph_config *c = &s->cfg;
+  double f = -1;
+  if (c->shortening > 0) f = s->shortening / c->shortening;
+  if (c->end_time > 0 && s->time / c->end_time > f) f = s->time / c->end_time;
+  long ms = max_steps > 0 ? max_steps : c->max_steps;
+  if (ms > 0 && (double)s->step / ms > f) f = (double)s->step / ms;
+  return f;
+}
+
+long simulation_run(struct sph_sim *s, struct sph_output *out, long max_steps) {
+  const struct sph_config *c = &s->cfg;
+  struct sph_diagnostics d;
+  if (s->stage == sph_stage_geostatic) geostatic_run(s, out);
+  s->stage = sph_stage_push;
+  s->step = 0;
+  s->time = 0.0;
+  s->damping = 0.0;
+  simulation_diagnostics(s, &d);
+  if (out) {
+    output_series(out, &d);
+    if (c->snapshot_geostatic) output_snapshot(out, &s->p, &d);
+  }
+  struct sph_progress pr;
+  progress_start(&pr, s->quiet ? 0 : c->progress_interval,
+                 (double)(s->n_soil_global + s->n_wall_global), s->total_steps);
+  double next_sh = c->snapshot_shortening > 0 ? c->snapshot_shortening : INFINITY;
+  double next_t = c->snapshot_time > 0 ? c->snapshot_time : INFINITY;
+  double t_start = MPI_Wtime();
+  int wrote_last = 1;
+  while (!push_done(s, max_steps)) {
+    simulation_step(s);
+    wrote_last = 0;
+    int snap = 0;
+    if (s->shortening >= next_sh - 1e-12) {
+      snap = 1;
+      while (next_sh <= s->shortening + 1e-12) next_sh += c->snapshot_shortening;
+    }
+    if (s->time >= next_t) {
+      snap = 1;
+      while (next_t <= s->time) next_t += c->snapshot_time;
+    }
+    if (out && (snap || s->step % c->series_interval == 0)) {
+      simulation_diagnostics(s, &d);
+      output_series(out, &d);
+      if (snap) {
+        double t0 = MPI_Wtime();
+        output_snapshot(out, &s->p, &d);
+        s->t_output += MPI_Wtime() - t0;
+        wrote_last = 1;
+      }
+    }
+    progress_report(&pr, "push", s->total_steps, s->time, s->shortening, s->dt,
+                    push_fraction(s, max_steps), 0);
+  }
+  double wall = MPI_Wtime() - t_start;
+  if (out && !wrote_last) {
+    simulation_diagnostics(s, &d);
+    output_series(out, &d);
+    output_snapshot(out, &s->p, &d);
+  }
+  double pps = s->step * (double)(s->n_soil_global + s->n_wall_global) / (wall + 1e-12);
+  sph_message("push done: %ld steps, t = %.5g s, shortening = %.4g cm, %.1f s wall, "
+              "%.3g particle-steps/s (%d ranks), %ld rebuilds, halo %.1f%%",
+              s->step, s->time, 100 * s->shortening, wall, pps, s->nranks, s->rebuilds,
+              100.0 * s->t_halo / (s->t_halo + s->t_compute + s->t_rebuild + 1e-12));
+  return s->step;
+}

@@ -1,0 +1,36 @@
+# tests/config: the config module on valid input (defaults, presets,
+# overrides, round trip), the table of rejected inputs, and docs/config.md
+# in sync with the schema.
+config_check = executable('config_check', 'config_check.c',
+  dependencies: sandsph_dep)
+config_reference = executable('config_reference', 'config_reference.c',
+  dependencies: sandsph_dep)
+config_unit = executable('config_unit', 'config_unit.c',
+  dependencies: sandsph_dep)
+
+config_good = files('good/minimal.ini', 'good/full.ini')
+
+test('config-good-minimal', config_check, args: [config_good[0]],
+  env: test_env, suite: 'config')
+test('config-good-full', config_check, args: [config_good[1]],
+  env: test_env, suite: 'config')
+test('config-unit', config_unit, args: config_good,
+  env: test_env, suite: 'config')
+
+# Every class of bad input must be rejected with exit code 2 and a
+# FILE:LINE message. The same runner drives the program once it exists:
+#   run_bad_inputs.py --driver build/src/sandsph --driver-arg run
+test('config-bad-inputs', python3,
+  args: [files('run_bad_inputs.py'), '--driver', config_check,
+         '--table', files('bad_inputs.tsv')],
+  env: test_env, suite: 'config', timeout: 120)
+
+# docs/config.md is generated from the schema; this fails when it is stale.
+# Regenerate: ninja -C BUILDDIR update-config-reference
+#         or: tests/config/update_reference.sh BUILDDIR
+config_reference_md = meson.project_source_root() / 'docs' / 'config.md'
+test('config-reference', python3,
+  args: [files('check_reference.py'), config_reference, config_reference_md],
+  env: test_env, suite: 'config')
+run_target('update-config-reference',
+  command: [config_reference, config_reference_md])

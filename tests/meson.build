@@ -1,0 +1,17 @@
+# Tests: unit tests of the pure modules, config rejection table, output
+# read-back, and physics scenes checked against analytic/published numbers.
+# MPI tests run on 2 ranks; as root Open MPI needs the two ALLOW variables.
+mpiexec = find_program('mpiexec', 'mpirun')
+python3 = find_program('/usr/bin/python3', 'python3')  # Debian's, with numpy/h5py
+test_env = environment()
+test_env.set('OMPI_ALLOW_RUN_AS_ROOT', '1')
+test_env.set('OMPI_ALLOW_RUN_AS_ROOT_CONFIRM', '1')
+test_env.set('OMPI_MCA_rmaps_base_oversubscribe', '1')
+test_env.set('OMP_NUM_THREADS', '1')
+test_env.set('PYTHONDONTWRITEBYTECODE', '1')
+mpi_args = ['--oversubscribe', '--bind-to', 'none']
+
+subdir('unit')      # kernel, Drucker-Prager, critical taper
+subdir('config')    # bad-input table, config reference in sync with schema
+subdir('output')    # HDF5/XDMF read-back
+subdir('physics')   # scenes: elastic layer, heap, stable wedge, determinism

@@ -1,0 +1,27 @@
+# tests/output: HDF5/XDMF/CSV read-back (C, 1 and 2 ranks), the same files
+# read with h5py, and the plotting tool run on them.
+roundtrip_exe = executable('test_output_roundtrip', 'test_output_roundtrip.c', vcs,
+  dependencies: sandsph_dep)
+
+test('output-roundtrip', mpiexec,
+  args: mpi_args + ['-n', '1', roundtrip_exe, meson.current_build_dir() / 'roundtrip-1'],
+  env: test_env, is_parallel: false, suite: 'output', timeout: 60)
+test('output-roundtrip-2ranks', mpiexec,
+  args: mpi_args + ['-n', '2', roundtrip_exe, meson.current_build_dir() / 'roundtrip-2'],
+  env: test_env, is_parallel: false, suite: 'output', timeout: 60)
+
+# The Python checks run the C writer themselves (into their own directory),
+# so they never read files another test is writing.
+tools_dir = meson.project_source_root() / 'tools'
+test('output-h5py', python3,
+  args: [files('check_h5py.py'), tools_dir, meson.current_build_dir() / 'h5py-2',
+         '--', mpiexec.full_path()] + mpi_args +
+        ['-n', '2', roundtrip_exe.full_path(), meson.current_build_dir() / 'h5py-2'],
+  depends: roundtrip_exe,
+  env: test_env, is_parallel: false, suite: 'output', timeout: 120)
+test('output-plot', python3,
+  args: [files('check_plot.py'), tools_dir, meson.current_build_dir() / 'plot-1',
+         '--', mpiexec.full_path()] + mpi_args +
+        ['-n', '1', roundtrip_exe.full_path(), meson.current_build_dir() / 'plot-1'],
+  depends: roundtrip_exe,
+  env: test_env, is_parallel: false, suite: 'output', timeout: 180)

@@ -44,9 +44,10 @@ def load_series(run_dir):
     # a killed run may leave a truncated last line: keep complete rows only
     body = [r for r in body if len(r) == len(header)]
     out = np.zeros(len(body), dtype=dtype)
-    for i, r in enumerate(body):
-        for (name, t), v in zip(dtype, r):
-            out[name][i] = int(v) if t is np.int64 else float(v)
+    if body:
+        table = np.array(body, dtype=float)
+        for j, (name, t) in enumerate(dtype):
+            out[name] = np.rint(table[:, j]) if t is np.int64 else table[:, j]
     return out
 
 

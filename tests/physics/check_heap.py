@@ -1,0 +1,35 @@
+"""Sand heap: a cohesionless pile built at 45 degrees on a rough base
+relaxes in the damped geostatic stage; both flanks must end no
+steeper than phi + 2 degrees, and not flatter than phi - 8 degrees (the
+plane-strain Drucker-Prager match with psi = 0 has an effective
+Mohr-Coulomb angle of 28.7 deg for phi = 32: tests/unit/test_drucker_prager).
+The flank slope is the least-squares line through the surface envelope
+between 25% and 75% of the heap height, on each side of the crest."""
+import sys
+
+import numpy as np
+
+import scenelib
+from sandsph_analysis import fit_slope_deg, surface_profile
+
+exe = sys.argv[1]
+scene = scenelib.os.path.join(scenelib.HERE, "heap.ini")
+rep = scenelib.Report("heap")
+phi, dx, base = 32.0, 0.0025, 0.0075
+out = scenelib.run(exe, scene)
+snaps = scenelib.snapshots(out)
+first, last = scenelib.load(snaps[0]), scenelib.load(snaps[-1])
+soil = last["kind"] == 0
+x, y = last["position"][soil, 0], last["position"][soil, 1]
+xs, ts = surface_profile(x, y, dx)
+H = ts.max() - base
+crest = xs[np.argmax(ts)]
+for side, sel in (("left", xs < crest), ("right", xs > crest)):
+    w = sel & (ts - base > 0.25 * H) & (ts - base < 0.75 * H)
+    a = abs(fit_slope_deg(xs[w], ts[w]))
+    rep.check(w.sum() >= 3 and phi - 8.0 <= a <= phi + 2.0,
+              "%s flank slope %.2f deg in [phi - 8, phi + 2] = [%.0f, %.0f] deg (%d surface bins)"
+              % (side, a, phi - 8, phi + 2, w.sum()))
+v = np.sqrt((last["velocity"][soil] ** 2).sum(1).mean())
+rep.check(v < 2e-3, "the heap has settled: rms |v| = %.3g m/s (< 2e-3)" % v)
+rep.finish()

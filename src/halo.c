@@ -108,6 +108,7 @@ static void migrate(struct sph_sim *s) {
   MPI_Alltoallv(sbuf, scount, sdisp, MPI_DOUBLE, rbuf, rcount, rdisp, MPI_DOUBLE,
                 s->comm);
   for (int k = 0; k < rdisp[nr] / rs; k++) unpack_record(p, rbuf + (size_t)k * rs);
+  s->migrated += rdisp[nr] / rs;
   free(scount); free(rcount); free(sdisp); free(rdisp); free(dest);
   free(sbuf); free(rbuf); free(fill);
 }

@@ -227,10 +227,12 @@ long simulation_run(struct sph_sim *s, struct sph_output *out, long max_steps) {
     output_series(out, &d);
     output_snapshot(out, &s->p, &d);
   }
+  long migrated = s->migrated;
+  MPI_Allreduce(MPI_IN_PLACE, &migrated, 1, MPI_LONG, MPI_SUM, s->comm);
   double pps = s->step * (double)(s->n_soil_global + s->n_wall_global) / (wall + 1e-12);
   sph_message("push done: %ld steps, t = %.5g s, shortening = %.4g cm, %.1f s wall, "
-              "%.3g particle-steps/s (%d ranks), %ld rebuilds, halo %.1f%%",
-              s->step, s->time, 100 * s->shortening, wall, pps, s->nranks, s->rebuilds,
+              "%.3g particle-steps/s (%d ranks), %ld rebuilds, %ld migrations, halo %.1f%%",
+              s->step, s->time, 100 * s->shortening, wall, pps, s->nranks, s->rebuilds, migrated,
               100.0 * s->t_halo / (s->t_halo + s->t_compute + s->t_rebuild + 1e-12));
   return s->step;
 }

@@ -8,6 +8,8 @@ test_env.set('OMPI_ALLOW_RUN_AS_ROOT', '1')
 test_env.set('OMPI_ALLOW_RUN_AS_ROOT_CONFIRM', '1')
 test_env.set('OMPI_MCA_rmaps_base_oversubscribe', '1')
 test_env.set('OMP_NUM_THREADS', '1')
+test_env.set('OMP_WAIT_POLICY', 'passive')      # oversubscribed ranks must not spin
+test_env.set('OMPI_MCA_mpi_yield_when_idle', '1')
 test_env.set('PYTHONDONTWRITEBYTECODE', '1')
 mpi_args = ['--oversubscribe', '--bind-to', 'none']
 

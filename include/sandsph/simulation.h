@@ -76,6 +76,7 @@ struct sph_sim {
   double a_max, v_max;  /* last step, owned soil, reduced */
   double shortening;
   long rebuilds;
+  long migrated;        /* particles moved to another rank (this rank received) */
 
   /* timings (s) */
   double t_halo, t_rebuild, t_compute, t_output;

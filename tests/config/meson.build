@@ -34,3 +34,15 @@ test('config-reference', python3,
   env: test_env, suite: 'config')
 run_target('update-config-reference',
   command: [config_reference, config_reference_md])
+
+# The same table through the real program (`sandsph check`: parse, build
+# the scene, write nothing), so
+# geometry errors found while building particles are covered too.
+test('config-bad-inputs-sandsph', python3,
+  args: [files('run_bad_inputs.py'), '--driver', sandsph_exe, '--driver-arg', 'check',
+         '--table', files('bad_inputs.tsv')],
+  env: test_env, suite: 'config', timeout: 300)
+test('config-bad-scenes', python3,
+  args: [files('run_bad_inputs.py'), '--driver', sandsph_exe, '--driver-arg', 'check',
+         '--table', files('bad_scenes.tsv')],
+  env: test_env, suite: 'config', timeout: 120)

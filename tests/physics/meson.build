@@ -1,1 +1,12 @@
-# tests/physics
+# Physics scenes checked against analytic or published numbers.
+physics_env = test_env
+foreach t : [
+    ['elastic-layer', 'check_elastic_layer.py', []],
+    ['heap', 'check_heap.py', []],
+    ['stable-wedge', 'check_stable_wedge.py', []],
+    ['determinism', 'check_determinism.py', []],
+  ]
+  test('physics-' + t[0], python3,
+       args: [files(t[1]), sandsph_exe] + t[2],
+       env: physics_env, suite: 'physics', timeout: 300, is_parallel: false)
+endforeach

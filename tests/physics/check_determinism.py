@@ -1,0 +1,55 @@
+"""Identical results on any decomposition: the same short scene (walls, a
+fast mobile wall, plastic yielding, particles migrating between ranks) on
+ranks x threads = 1x1, 1x2, 2x1, 2x2, 3x1, 4x1 (oversubscribed) must give
+bit-for-bit the same final particle state (every dataset of the snapshot,
+compared by global id) and the same time series (deterministic
+reductions)."""
+import re
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+import scenelib
+
+exe = sys.argv[1]
+scene = sys.argv[2] if len(sys.argv) > 2 else scenelib.os.path.join(scenelib.HERE, "determinism.ini")
+extra_sets = sys.argv[3:]
+rep = scenelib.Report("determinism")
+layouts = [(1, 1), (1, 2), (2, 1), (2, 2), (3, 1), (4, 1)]
+
+
+def run(ranks, threads):
+    out = tempfile.mkdtemp(prefix="sandsph-det-")
+    cmd = [exe, "run", scene, "--output", out, "--force"]
+    for s in extra_sets:
+        cmd += ["--set", s]
+    if ranks > 1:
+        cmd = ["mpiexec", "-n", str(ranks), "--oversubscribe", "--bind-to", "none"] + cmd
+    env = dict(scenelib.ENV, OMP_NUM_THREADS=str(threads), OMP_WAIT_POLICY="passive",
+               OMPI_MCA_mpi_yield_when_idle="1")
+    r = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if r.returncode != 0:
+        print(r.stdout)
+        raise RuntimeError("run failed")
+    m = re.search(r"(\d+) migrations", r.stdout)
+    line = [l for l in r.stdout.splitlines() if "push done" in l]
+    print("%dx%d: %s" % (ranks, threads, line[0] if line else "?"))
+    return out, int(m.group(1)) if m else -1
+
+
+ref_dir, _ = run(1, 1)
+ref = scenelib.load(scenelib.snapshots(ref_dir)[-1])
+ref_series = open(scenelib.os.path.join(ref_dir, "series.csv")).read()
+for ranks, threads in layouts[1:]:
+    d, migrated = run(ranks, threads)
+    snap = scenelib.load(scenelib.snapshots(d)[-1])
+    diff = [k for k in ref if k != "attrs" and not np.array_equal(ref[k], snap[k])]
+    rep.check(not diff, "%dx%d: final state bit-identical to 1x1 over %d datasets%s"
+              % (ranks, threads, len(ref) - 1, "" if not diff else " (differ: %s)" % ", ".join(diff)))
+    same = open(scenelib.os.path.join(d, "series.csv")).read() == ref_series
+    rep.check(same, "%dx%d: series.csv identical to 1x1" % (ranks, threads))
+    if ranks > 1:
+        rep.check(migrated > 0, "%dx%d: particles migrated between ranks (%d)" % (ranks, threads, migrated))
+rep.finish()

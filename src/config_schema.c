@@ -152,7 +152,46 @@ static const struct config_key walls_keys[] = {
     {.name = "stress_extrapolation", ENUM(wall_stress_names), .unit = "",
      .def = "diagonal", .offset = CFG(wall_stress),
      .doc = "stress given to wall particles (Adami extrapolation): full diagonal or isotropic"},
+    {.name = "repulsion", DOUBLE, .unit = "-", .def = "0.01", IN(0, 10),
+     .offset = CFG(wall_repulsion),
+     .doc = "penalty against wall penetration: soil closer than 0.75 spacing to a wall "
+            "particle is pushed back with an acceleration repulsion c_p^2 / spacing "
+            "(1 - r / (0.75 spacing))^2; 0 = off"},
 };
+
+static const struct config_key parallel_keys[] = {
+    {.name = "balance_trigger", DOUBLE, .unit = "-", .def = "0.1", GE(0),
+     .offset = CFG(balance_trigger),
+     .doc = "re-split the cell columns among ranks when the most loaded rank's cost "
+            "exceeds the mean by this fraction"},
+    {.name = "balance_interval", LONG, .unit = "steps", .def = "500", GE(0),
+     .offset = CFG(balance_interval),
+     .doc = "steps between load-imbalance checks; 0 = keep the initial split"},
+    {.name = "task_blocks", INT, .unit = "", .def = "0", IN(0, 4096),
+     .offset = CFG(task_blocks),
+     .doc = "OpenMP tasks per pass on each rank (blocks of cell columns); 0 = "
+            "4 per thread, at most one column each"},
+};
+
+/* [geostatic] method: without hypre at build time `implicit` is not a
+ * valid value, so config_load rejects it before any work. */
+#include "sandsph/geostatic.h"
+#include "sandsph_config.h"
+static const struct config_enum_name geo_method_names[] = {
+    {"damped", sph_geo_damped},
+    {"k0", sph_geo_k0},
+#if SANDSPH_HAVE_HYPRE
+    {"implicit", sph_geo_implicit},
+#else
+    /* shows in the rejection message of `implicit`: "expected one of
+     * damped, k0, (implicit: not in this build, needs hypre)" */
+    {"(implicit: not in this build, needs hypre)", -1},
+#endif
+    {NULL, 0}};
+static const struct config_enum_name geo_k0_names[] = {
+    {"elastic", sph_geo_k0_elastic}, {"jaky", sph_geo_k0_jaky}, {NULL, 0}};
+static const struct config_enum_name geo_solver_names[] = {
+    {"gmres", sph_geo_gmres}, {"bicgstab", sph_geo_bicgstab}, {NULL, 0}};
 
 static const struct config_key geostatic_keys[] = {
     {.name = "enabled", BOOL, .unit = "", .def = "true",
@@ -171,6 +210,41 @@ static const struct config_key geostatic_keys[] = {
     {.name = "max_steps", LONG, .unit = "steps", .def = "200000", GE(1),
      .offset = CFG(geo_max_steps),
      .doc = "at most this many relaxation steps (>= min_steps)"},
+    {.name = "method", ENUM(geo_method_names), .unit = "", .def = "damped",
+     .offset = CFG(geo_method),
+     .doc = "how the initial stress is made (docs/geostatic.md): `damped` relaxation; "
+            "`k0`: sigma_v = rho g depth, sigma_h = K0 sigma_v, then a return to the "
+            "yield surface and settle_steps damped steps; `implicit`: the SPH elastic "
+            "equilibrium solved with hypre (needs a build with hypre), then the same"},
+    {.name = "k0", ENUM(geo_k0_names), .unit = "", .def = "elastic",
+     .offset = CFG(geo_k0),
+     .doc = "method k0: K0 = nu / (1 - nu) (`elastic`) or 1 - sin(phi) (`jaky`)"},
+    {.name = "settle_steps", LONG, .unit = "steps", .def = "200", GE(0),
+     .offset = CFG(geo_settle_steps),
+     .doc = "methods k0 and implicit: damped steps after the initial state"},
+    {.name = "solver", ENUM(geo_solver_names), .unit = "", .def = "gmres",
+     .offset = CFG(geo_solver),
+     .doc = "method implicit: Krylov solver, BoomerAMG preconditioned"},
+    {.name = "tol", DOUBLE, .unit = "", .def = "1e-8", IN_OO(0, 1),
+     .offset = CFG(geo_tol),
+     .doc = "method implicit: relative residual at which each linear solve stops"},
+    {.name = "max_iter", LONG, .unit = "", .def = "500", IN(1, 100000),
+     .offset = CFG(geo_max_iter),
+     .doc = "method implicit: Krylov iterations per linear solve at most"},
+    {.name = "amg_strong_threshold", DOUBLE, .unit = "", .def = "0.5", IN_OO(0, 1),
+     .offset = CFG(geo_amg_strong_threshold),
+     .doc = "method implicit: BoomerAMG strength threshold (nodal coarsening)"},
+    {.name = "stabilisation", DOUBLE, .unit = "", .def = "0.1", IN(0, 10),
+     .offset = CFG(geo_stabilisation),
+     .doc = "method implicit: weight beta of the Laplacian penalty (beta G lap u) "
+            "against the zero-energy modes, in the preconditioning operator only"},
+    {.name = "corrections", LONG, .unit = "", .def = "6", IN(1, 100),
+     .offset = CFG(geo_corrections),
+     .doc = "method implicit: linear solves at most; each corrects the state by the "
+            "residual of the explicit scheme, until its rms / g is below force_tol"},
+    {.name = "apply_displacement", BOOL, .unit = "", .def = "true",
+     .offset = CFG(geo_apply_displacement),
+     .doc = "method implicit: move the soil particles by the solved displacement"},
 };
 
 static const struct config_key output_keys[] = {
@@ -276,8 +350,11 @@ const struct config_section config_sections[] = {
     PLAIN("gravity", gravity_keys, "Gravity, rotated by the tilt."),
     PLAIN("time", time_keys, "Time stepping."),
     PLAIN("walls", walls_keys, "Settings shared by all walls."),
-    PLAIN("geostatic", geostatic_keys, "The initial damped relaxation under "
-          "gravity, before the walls move."),
+    PLAIN("parallel", parallel_keys, "Domain decomposition and threads. Results "
+          "do not depend on these settings (bit for bit)."),
+    PLAIN("geostatic", geostatic_keys, "The initial stress state under gravity, "
+          "before the walls move: damped relaxation, K0, or the implicit elastic "
+          "equilibrium (docs/geostatic.md)."),
     PLAIN("output", output_keys, "Snapshots and time series."),
     INSTANCE("material", materials, nmaterials, struct sph_material_config,
              SPH_MAX_MATERIALS, material_keys,

@@ -61,8 +61,8 @@ double decomposition_imbalance(struct sph_sim *s) {
 
 /* Re-split when the imbalance passes the trigger; the next rebuild migrates
  * the particles. Returns through s->col_bounds; the grid follows. */
-void decomposition_balance(struct sph_sim *s, double trigger) {
-  if (s->nranks == 1) return;
+int decomposition_balance(struct sph_sim *s, double trigger) {
+  if (s->nranks == 1) return 0;
   int ncx = s->grid.ncx;
   double *cost = sph_malloc(ncx * sizeof(double));
   column_costs(s, cost);
@@ -74,11 +74,18 @@ void decomposition_balance(struct sph_sim *s, double trigger) {
     if (sum > worst) worst = sum;
   }
   double imbalance = total > 0 ? worst / (total / s->nranks) - 1.0 : 0.0;
+  s->imbalance = imbalance;
+  int changed = 0;
   if (imbalance > trigger) {
+    int *old = sph_malloc((s->nranks + 1) * sizeof(int));
+    memcpy(old, s->col_bounds, (s->nranks + 1) * sizeof(int));
     decomposition_split(cost, ncx, s->nranks, s->col_bounds);
-    grid_set_columns(&s->grid, s->col_bounds[s->rank], s->col_bounds[s->rank + 1]);
+    changed = memcmp(old, s->col_bounds, (s->nranks + 1) * sizeof(int)) != 0;
+    free(old);
+    if (changed) grid_set_columns(&s->grid, s->col_bounds[s->rank], s->col_bounds[s->rank + 1]);
   }
   free(cost);
+  return changed;
 }
 
 void decomposition_uniform(struct sph_sim *s) {

@@ -255,34 +255,44 @@ static void unpack_fields(struct sph_particles *p, int fields, size_t b,
   }
 }
 
-void halo_exchange(struct sph_sim *s, int fields) {
+/* Packs the boundary columns and posts the non-blocking sends and receives;
+ * halo_wait completes them and unpacks into the halo columns. Between the
+ * two, interior work proceeds. */
+void halo_post(struct sph_sim *s, int fields) {
   struct sph_particles *p = &s->p;
   struct sph_halo *h = &s->halo;
   const int per = fields == halo_state ? 9 : 7;
-  int nreq = 0;
-  int slen[2] = {0, 0};
+  h->nreq = 0;
   for (int side = 0; side < 2; side++) {
     if (h->nb_rank[side] < 0) continue;
     ensure(&h->sendbuf[side], &h->sendcap[side], (h->send_end[side] - h->send_begin[side]) * per + 1);
     ensure(&h->recvbuf[side], &h->recvcap[side], (h->recv_end[side] - h->recv_begin[side]) * per + 1);
-    slen[side] = pack_fields(p, fields, h->send_begin[side], h->send_end[side], h->sendbuf[side]);
-  }
-  for (int side = 0; side < 2; side++) {
-    if (h->nb_rank[side] < 0) continue;
+    int slen = pack_fields(p, fields, h->send_begin[side], h->send_end[side], h->sendbuf[side]);
     int tag = side == 0 ? tag_leftward : tag_rightward;
     int rtag = side == 0 ? tag_rightward : tag_leftward;
     MPI_Irecv(h->recvbuf[side], (int)h->recvcap[side], MPI_DOUBLE, h->nb_rank[side], rtag,
-              s->comm, &h->req[nreq++]);
-    MPI_Isend(h->sendbuf[side], slen[side], MPI_DOUBLE, h->nb_rank[side], tag, s->comm,
-              &h->req[nreq++]);
-    h->bytes_sent += slen[side] * sizeof(double);
+              s->comm, &h->req[h->nreq++]);
+    MPI_Isend(h->sendbuf[side], slen, MPI_DOUBLE, h->nb_rank[side], tag, s->comm,
+              &h->req[h->nreq++]);
+    h->bytes_sent += slen * sizeof(double);
   }
-  MPI_Waitall(nreq, h->req, MPI_STATUSES_IGNORE);
+}
+
+void halo_wait(struct sph_sim *s, int fields) {
+  struct sph_particles *p = &s->p;
+  struct sph_halo *h = &s->halo;
+  MPI_Waitall(h->nreq, h->req, MPI_STATUSES_IGNORE);
+  h->nreq = 0;
   for (int side = 0; side < 2; side++) {
     if (h->nb_rank[side] < 0) continue;
     unpack_fields(p, fields, h->recv_begin[side], h->recv_end[side], h->recvbuf[side],
                   fields == halo_state ? h->shift[side] : 0.0);
   }
+}
+
+void halo_exchange(struct sph_sim *s, int fields) {
+  halo_post(s, fields);
+  halo_wait(s, fields);
 }
 
 void halo_free(struct sph_halo *h) {

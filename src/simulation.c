@@ -3,6 +3,7 @@
 #include "sandsph/simulation.h"
 
 #include <math.h>
+#include <omp.h>
 #include <string.h>
 
 #include "sandsph/error.h"
@@ -80,6 +81,9 @@ int simulation_init(struct sph_sim *s, const struct sph_config *cfg, MPI_Comm co
   MPI_Allreduce(MPI_IN_PLACE, &ylo, 1, MPI_DOUBLE, MPI_MIN, comm);
   MPI_Allreduce(MPI_IN_PLACE, &yhi, 1, MPI_DOUBLE, MPI_MIN, comm);
   s->domain_height = -yhi - ylo + s->spacing;
+  MPI_Query_thread(&s->mpi_thread_level);
+  s->task_deps = sph_calloc(3 * ((size_t)s->grid.ncx + 2), 1);
+  s->task_maxima = sph_calloc((size_t)s->grid.ncx + 1, sizeof *s->task_maxima);
   s->stage = cfg->geostatic_enabled ? sph_stage_geostatic : sph_stage_push;
   walls_set_motion(s, 0.0, &s->shortening);
   return 0;
@@ -90,6 +94,8 @@ void simulation_free(struct sph_sim *s) {
   grid_free(&s->grid);
   halo_free(&s->halo);
   free(s->col_bounds);
+  free(s->task_deps);
+  free(s->task_maxima);
   s->col_bounds = NULL;
 }
 
@@ -115,23 +121,26 @@ static void check_state(struct sph_sim *s) {
   }
 }
 
-void simulation_step(struct sph_sim *s) {
-  struct sph_particles *p = &s->p;
-  double t0 = MPI_Wtime();
-  halo_exchange(s, halo_state);
-  double t1 = MPI_Wtime();
-  const size_t b = sim_owned_begin(s), e = sim_owned_end(s);
-  walls_extrapolate(s, b, e);
-  double t2 = MPI_Wtime();
-  halo_exchange(s, halo_walls);
-  double t3 = MPI_Wtime();
-  s->dt = timestep_compute(s);
-  sph_rates_compute(s, b, e);
-  integrate_advance(s, b, e);
-  if (s->stage == sph_stage_push) s->time += s->dt;
-  walls_set_motion(s, s->time, &s->shortening);
-  /* maxima for the next step and the rebuild test */
-  double mx[3] = {0, 0, 0};
+/* Particle range of task block k (blocks of owned cell columns). */
+static void block_range(const struct sph_sim *s, int k, int nb, size_t *b, size_t *e) {
+  const struct sph_grid *g = &s->grid;
+  const int ncol = g->col_hi - g->col_lo;
+  const int c0 = (int)((long)k * ncol / nb), c1 = (int)((long)(k + 1) * ncol / nb);
+  *b = g->cell_start[(c0 + 1) * g->ncy];
+  *e = g->cell_start[(c1 + 1) * g->ncy];
+}
+
+static int task_block_count(const struct sph_sim *s) {
+  const int ncol = s->grid.col_hi - s->grid.col_lo;
+  int nb = s->cfg.task_blocks > 0 ? s->cfg.task_blocks : 4 * omp_get_max_threads();
+  if (nb > ncol) nb = ncol;
+  return nb < 1 ? 1 : nb;
+}
+
+/* Largest squared displacement since the rebuild, speed and acceleration
+ * of the owned particles of [b, e). */
+static void block_maxima(const struct sph_particles *p, size_t b, size_t e, double mx[3]) {
+  mx[0] = mx[1] = mx[2] = 0.0;
   for (size_t i = b; i < e; i++) {
     double dx = p->x[0][i] - p->xr[0][i], dy = p->x[1][i] - p->xr[1][i];
     double d2 = dx * dx + dy * dy;
@@ -142,18 +151,124 @@ void simulation_step(struct sph_sim *s) {
     if (v2 > mx[1]) mx[1] = v2;
     if (a2 > mx[2]) mx[2] = a2;
   }
+}
+
+/* One step as OpenMP tasks over blocks of cell columns. The halo of the
+ * state is posted first; interior blocks extrapolate wall stresses while
+ * it is in flight; the two edge blocks wait for it. Dependencies follow
+ * the stencil (a block reads its two neighbour blocks), so the update of a
+ * block waits until its neighbours have finished reading it. Each particle
+ * is computed by one task with the same operations in the same order:
+ * results do not depend on the number of threads. */
+void simulation_step(struct sph_sim *s) {
+  struct sph_particles *p = &s->p;
+  const int nb = task_block_count(s);
+  const int mpi_in_tasks = s->mpi_thread_level >= MPI_THREAD_SERIALIZED;
+  char *dep_ext = s->task_deps, *dep_rates = s->task_deps + (nb + 2),
+       *dep_int = s->task_deps + 2 * (nb + 2);
+  (void)dep_ext; (void)dep_rates;
+  char tok_state = 0, tok_walls = 0, tok_mpi = 0;
+  double (*mx)[3] = s->task_maxima;
+  double t_halo = 0.0;
+  double t0 = MPI_Wtime();
+  s->dt = timestep_compute(s);
+  if (!mpi_in_tasks) { /* MPI only from the main thread: stages in sequence */
+    const size_t b = sim_owned_begin(s), e = sim_owned_end(s);
+    halo_exchange(s, halo_state);
+    double t1 = MPI_Wtime();
+    walls_extrapolate(s, b, e);
+    double t2 = MPI_Wtime();
+    halo_exchange(s, halo_walls);
+    t_halo = (t1 - t0) + (MPI_Wtime() - t2);
+    sph_rates_compute(s, b, e);
+    integrate_advance(s, b, e);
+    block_maxima(p, b, e, mx[0]);
+    for (int k = 1; k < nb; k++) mx[k][0] = mx[k][1] = mx[k][2] = 0.0;
+  } else {
+  halo_post(s, halo_state);
+  t_halo += MPI_Wtime() - t0;
+  (void)tok_state; (void)tok_walls; (void)tok_mpi; (void)dep_int;
+#pragma omp parallel
+#pragma omp single
+  {
+#pragma omp task depend(out : tok_state) depend(inout : tok_mpi) shared(t_halo) priority(10)
+    {
+      double tw = MPI_Wtime();
+      halo_wait(s, halo_state);
+      t_halo += MPI_Wtime() - tw;
+    }
+    for (int k = 0; k < nb; k++) {
+      const int edge = k == 0 || k == nb - 1;
+      if (edge) {
+#pragma omp task depend(in : tok_state) depend(out : dep_ext[k + 1]) priority(5)
+        {
+          size_t b, e;
+          block_range(s, k, nb, &b, &e);
+          walls_extrapolate(s, b, e);
+        }
+      } else {
+#pragma omp task depend(out : dep_ext[k + 1])
+        {
+          size_t b, e;
+          block_range(s, k, nb, &b, &e);
+          walls_extrapolate(s, b, e);
+        }
+      }
+    }
+#pragma omp task depend(in : dep_ext[1], dep_ext[nb]) depend(out : tok_walls) \
+    depend(inout : tok_mpi) shared(t_halo) priority(10)
+    {
+      double tw = MPI_Wtime();
+      halo_exchange(s, halo_walls);
+      t_halo += MPI_Wtime() - tw;
+    }
+    for (int k = 0; k < nb; k++) {
+#pragma omp task depend(in : dep_ext[k], dep_ext[k + 1], dep_ext[k + 2], tok_walls) \
+    depend(out : dep_rates[k + 1])
+      {
+        size_t b, e;
+        block_range(s, k, nb, &b, &e);
+        sph_rates_compute(s, b, e);
+      }
+    }
+    for (int k = 0; k < nb; k++) {
+#pragma omp task depend(in : dep_rates[k], dep_rates[k + 1], dep_rates[k + 2]) \
+    depend(out : dep_int[k + 1])
+      {
+        size_t b, e;
+        block_range(s, k, nb, &b, &e);
+        integrate_advance(s, b, e);
+        block_maxima(p, b, e, mx[k]);
+      }
+    }
+  }
+  }
+  if (s->stage == sph_stage_push) s->time += s->dt;
+  walls_set_motion(s, s->time, &s->shortening);
+  double m[3] = {0, 0, 0};
+  for (int k = 0; k < nb; k++)
+    for (int q = 0; q < 3; q++)
+      if (mx[k][q] > m[q]) m[q] = mx[k][q];
   check_state(s);
   double t4 = MPI_Wtime();
-  MPI_Allreduce(MPI_IN_PLACE, mx, 3, MPI_DOUBLE, MPI_MAX, s->comm);
-  s->v_max = sqrt(mx[1]);
-  s->a_max = sqrt(mx[2]);
+  MPI_Allreduce(MPI_IN_PLACE, m, 3, MPI_DOUBLE, MPI_MAX, s->comm);
+  s->v_max = sqrt(m[1]);
+  s->a_max = sqrt(m[2]);
   s->step++;
   s->total_steps++;
   double t5 = MPI_Wtime();
-  if (2.0 * sqrt(mx[0]) >= s->skin) halo_rebuild(s);
+  int rebuild = 2.0 * sqrt(m[0]) >= s->skin;
+  /* The neighbour order is fixed at rebuilds, so every decomposition must
+   * rebuild at the same steps: a balance check always rebuilds, on any
+   * rank count, whether or not the split changes. */
+  if (s->cfg.balance_interval > 0 && s->total_steps % s->cfg.balance_interval == 0) {
+    if (decomposition_balance(s, s->cfg.balance_trigger)) s->rebalances++;
+    rebuild = 1;
+  }
+  if (rebuild) halo_rebuild(s);
   double t6 = MPI_Wtime();
-  s->t_halo += (t1 - t0) + (t3 - t2) + (t5 - t4);
-  s->t_compute += (t2 - t1) + (t4 - t3);
+  s->t_halo += t_halo + (t5 - t4);
+  s->t_compute += (t4 - t0) - t_halo;
   s->t_rebuild += t6 - t5;
 }
 
@@ -229,6 +344,8 @@ long simulation_run(struct sph_sim *s, struct sph_output *out, long max_steps) {
   }
   long migrated = s->migrated;
   MPI_Allreduce(MPI_IN_PLACE, &migrated, 1, MPI_LONG, MPI_SUM, s->comm);
+  sph_message("decomposition: %ld rebalances, last imbalance %.3f (max/mean cost - 1)",
+              s->rebalances, s->imbalance);
   double pps = s->step * (double)(s->n_soil_global + s->n_wall_global) / (wall + 1e-12);
   sph_message("push done: %ld steps, t = %.5g s, shortening = %.4g cm, %.1f s wall, "
               "%.3g particle-steps/s (%d ranks), %ld rebuilds, %ld migrations, halo %.1f%%",

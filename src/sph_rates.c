@@ -38,6 +38,10 @@ void sph_rates_compute(struct sph_sim *s, size_t begin, size_t end) {
   const int bonet_lok = s->cfg.bonet_lok, art = s->cfg.artificial_stress;
   const double as_n = s->cfg.as_n, w_dx = kernel_w(k, s->spacing);
   const double gx = s->g[0], gy = s->g[1], damp = s->damping;
+  /* penalty against wall penetration, only below 0.75 spacing (on the
+   * lattice soil and walls sit one spacing apart, so it is idle there) */
+  const double rep_r0 = 0.75 * s->spacing, rep_r02 = rep_r0 * rep_r0;
+  const double rep_k = s->cfg.wall_repulsion * s->c_max * s->c_max / s->spacing;
   if (art) artificial_stress_compute(s);
 
 #pragma omp parallel for schedule(dynamic, 64)
@@ -95,6 +99,11 @@ void sph_rates_compute(struct sph_sim *s, size_t begin, size_t end) {
         }
         ax += mj * (Txx * gwx + Txy * gwy);
         ay += mj * (Txy * gwx + Tyy * gwy);
+        if (wall && r2 < rep_r02 && rep_k > 0.0) {
+          const double t = 1.0 - r / rep_r0, f = rep_k * t * t / r;
+          ax += f * dx;
+          ay += f * dy;
+        }
       }
     }
     if (bonet_lok) { /* l <- l M^-1, skipped where M is near singular */

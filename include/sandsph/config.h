@@ -110,6 +110,12 @@ struct sph_config {
 
   /* [walls] */
   int wall_stress;             /* enum sph_wall_stress */
+  double wall_repulsion;       /* penalty strength (0 = off), see walls.c */
+
+  /* [parallel] */
+  double balance_trigger;      /* re-split when max/mean cost - 1 exceeds it */
+  long balance_interval;       /* steps between imbalance checks (0 = never) */
+  int task_blocks;             /* OpenMP task blocks per rank (0 = auto) */
 
   /* [geostatic] */
   int geostatic_enabled;
@@ -117,6 +123,16 @@ struct sph_config {
   double geo_ke_tol;           /* kinetic energy / (M g H) tolerance */
   double geo_force_tol;        /* rms residual acceleration / g tolerance */
   long geo_min_steps, geo_max_steps;
+  int geo_method;              /* enum sph_geo_method (sandsph/geostatic.h) */
+  int geo_k0;                  /* method k0: enum sph_geo_k0 */
+  long geo_settle_steps;       /* k0, implicit: damped steps after the initial state */
+  int geo_solver;              /* implicit: enum sph_geo_solver */
+  double geo_tol;              /* implicit: relative residual of each linear solve */
+  long geo_max_iter;           /* implicit: Krylov iterations per solve */
+  double geo_amg_strong_threshold; /* implicit: BoomerAMG strength threshold */
+  double geo_stabilisation;    /* implicit: beta of the Laplacian penalty */
+  long geo_corrections;        /* implicit: linear solves (defect corrections) at most */
+  int geo_apply_displacement;  /* implicit: x += u */
 
   /* [output] */
   char output_dir[SPH_PATH_MAX]; /* may be overridden by --output */

@@ -76,7 +76,12 @@ struct sph_sim {
   double a_max, v_max;  /* last step, owned soil, reduced */
   double shortening;
   long rebuilds;
-  long migrated;        /* particles moved to another rank (this rank received) */
+  long migrated;
+  long rebalances;      /* times the column split was redone */
+  double imbalance;     /* last measured max/mean cost - 1 */
+  int mpi_thread_level; /* MPI_Init_thread provided level */
+  char *task_deps;      /* dependency tokens of the task blocks */
+  double (*task_maxima)[3]; /* per task block: displacement^2, v^2, a^2 */        /* particles moved to another rank (this rank received) */
 
   /* timings (s) */
   double t_halo, t_rebuild, t_compute, t_output;
@@ -105,9 +110,12 @@ void sph_rates_compute(struct sph_sim *s, size_t begin, size_t end);
 void integrate_advance(struct sph_sim *s, size_t begin, size_t end);
 double timestep_compute(const struct sph_sim *s);
 void decomposition_uniform(struct sph_sim *s);
-void decomposition_balance(struct sph_sim *s, double trigger);
+int decomposition_balance(struct sph_sim *s, double trigger);
 void halo_rebuild(struct sph_sim *s);
 void halo_exchange(struct sph_sim *s, int fields);
+void halo_post(struct sph_sim *s, int fields);
+void halo_wait(struct sph_sim *s, int fields);
+double decomposition_imbalance(struct sph_sim *s);
 void halo_free(struct sph_halo *h);
 int geostatic_run(struct sph_sim *s, struct sph_output *out);
 

@@ -20,10 +20,10 @@ rep = scenelib.Report("determinism")
 layouts = [(1, 1), (1, 2), (2, 1), (2, 2), (3, 1), (4, 1)]
 
 
-def run(ranks, threads):
+def run(ranks, threads, sets=()):
     out = tempfile.mkdtemp(prefix="sandsph-det-")
     cmd = [exe, "run", scene, "--output", out, "--force"]
-    for s in extra_sets:
+    for s in list(extra_sets) + list(sets):
         cmd += ["--set", s]
     if ranks > 1:
         cmd = ["mpiexec", "-n", str(ranks), "--oversubscribe", "--bind-to", "none"] + cmd
@@ -34,16 +34,17 @@ def run(ranks, threads):
         print(r.stdout)
         raise RuntimeError("run failed")
     m = re.search(r"(\d+) migrations", r.stdout)
+    b = re.search(r"(\d+) rebalances", r.stdout)
     line = [l for l in r.stdout.splitlines() if "push done" in l]
     print("%dx%d: %s" % (ranks, threads, line[0] if line else "?"))
-    return out, int(m.group(1)) if m else -1
+    return out, int(m.group(1)) if m else -1, int(b.group(1)) if b else -1
 
 
-ref_dir, _ = run(1, 1)
+ref_dir, _, _ = run(1, 1)
 ref = scenelib.load(scenelib.snapshots(ref_dir)[-1])
 ref_series = open(scenelib.os.path.join(ref_dir, "series.csv")).read()
 for ranks, threads in layouts[1:]:
-    d, migrated = run(ranks, threads)
+    d, migrated, _ = run(ranks, threads)
     snap = scenelib.load(scenelib.snapshots(d)[-1])
     diff = [k for k in ref if k != "attrs" and not np.array_equal(ref[k], snap[k])]
     rep.check(not diff, "%dx%d: final state bit-identical to 1x1 over %d datasets%s"
@@ -52,4 +53,17 @@ for ranks, threads in layouts[1:]:
     rep.check(same, "%dx%d: series.csv identical to 1x1" % (ranks, threads))
     if ranks > 1:
         rep.check(migrated > 0, "%dx%d: particles migrated between ranks (%d)" % (ranks, threads, migrated))
+
+# The load balancer moves the split during the run (checks every 100 steps,
+# re-splits above 0.2% imbalance): still the 1x1 result, bit for bit.
+balance = ["parallel.balance_interval=100", "parallel.balance_trigger=0.002"]
+bref_dir, _, _ = run(1, 1, balance)
+bref = scenelib.load(scenelib.snapshots(bref_dir)[-1])
+for ranks, threads in ((3, 1), (4, 2)):
+    d, migrated, rebalances = run(ranks, threads, balance)
+    snap = scenelib.load(scenelib.snapshots(d)[-1])
+    diff = [k for k in bref if k != "attrs" and not np.array_equal(bref[k], snap[k])]
+    rep.check(rebalances > 0 and not diff,
+              "%dx%d with load balancing: %d re-splits, final state bit-identical to 1x1%s"
+              % (ranks, threads, rebalances, "" if not diff else " (differ: %s)" % ", ".join(diff)))
 rep.finish()

@@ -1,1 +1,2 @@
 # benchmarks
+subdir('geostatic') # geostatic methods: damped vs implicit vs k0

@@ -77,6 +77,10 @@ static const struct config_key run_keys[] = {
     {.name = "progress_interval", DOUBLE, .unit = "s (wall clock)", .def = "10",
      GE(0), .offset = CFG(progress_interval),
      .doc = "wall-clock time between progress lines"},
+    {.name = "max_wall_time", DOUBLE, .unit = "s (wall clock)", .def = "0", GE(0),
+     .offset = CFG(max_wall_time),
+     .doc = "write a checkpoint and stop (exit 0) once the run has used this much "
+            "wall-clock time; 0 = no limit"},
 };
 
 static const struct config_key domain_keys[] = {
@@ -227,24 +231,30 @@ static const struct config_key geostatic_keys[] = {
      .doc = "method implicit: Krylov solver, BoomerAMG preconditioned"},
     {.name = "tol", DOUBLE, .unit = "", .def = "1e-8", IN_OO(0, 1),
      .offset = CFG(geo_tol),
-     .doc = "method implicit: relative residual at which each linear solve stops"},
+     .doc = "method implicit: the smallest relative residual a linear solve is asked for "
+            "(each asks for a tenth of force_tol g over the current residual, or 0.05 "
+            "while the soil yields)"},
     {.name = "max_iter", LONG, .unit = "", .def = "500", IN(1, 100000),
      .offset = CFG(geo_max_iter),
      .doc = "method implicit: Krylov iterations per linear solve at most"},
     {.name = "amg_strong_threshold", DOUBLE, .unit = "", .def = "0.5", IN_OO(0, 1),
      .offset = CFG(geo_amg_strong_threshold),
-     .doc = "method implicit: BoomerAMG strength threshold (nodal coarsening)"},
-    {.name = "stabilisation", DOUBLE, .unit = "", .def = "0.1", IN(0, 10),
+     .doc = "method implicit: BoomerAMG strength threshold (systems AMG, one function per "
+            "displacement component and particle sub-lattice)"},
+    {.name = "stabilisation", DOUBLE, .unit = "", .def = "0", IN(0, 10),
      .offset = CFG(geo_stabilisation),
-     .doc = "method implicit: weight beta of the Laplacian penalty (beta G lap u) "
-            "against the zero-energy modes, in the preconditioning operator only"},
-    {.name = "corrections", LONG, .unit = "", .def = "6", IN(1, 100),
+     .doc = "method implicit: weight beta of a Laplacian penalty beta G/rho lap(u) added "
+            "to the matrix BoomerAMG is built on, never to the equations; 0 = none "
+            "(fastest, see docs/geostatic.md)"},
+    {.name = "corrections", LONG, .unit = "", .def = "20", IN(1, 1000),
      .offset = CFG(geo_corrections),
      .doc = "method implicit: linear solves at most; each corrects the state by the "
-            "residual of the explicit scheme, until its rms / g is below force_tol"},
-    {.name = "apply_displacement", BOOL, .unit = "", .def = "true",
+            "residual of the explicit scheme (then returns it to the yield surface), "
+            "until its rms / g is below force_tol"},
+    {.name = "apply_displacement", BOOL, .unit = "", .def = "false",
      .offset = CFG(geo_apply_displacement),
-     .doc = "method implicit: move the soil particles by the solved displacement"},
+     .doc = "method implicit: move the soil particles by the solved displacement (the "
+            "matrix misses the geometric stiffness, so the corrections converge worse)"},
 };
 
 static const struct config_key output_keys[] = {
@@ -262,6 +272,25 @@ static const struct config_key output_keys[] = {
     {.name = "snapshot_geostatic", BOOL, .unit = "", .def = "true",
      .offset = CFG(snapshot_geostatic),
      .doc = "write a snapshot at the end of the geostatic stage"},
+    {.name = "snapshot_wall", DOUBLE, .unit = "s (wall clock)", .def = "0", GE(0),
+     .offset = CFG(snapshot_wall),
+     .doc = "wall-clock time between snapshots; 0 = none by wall clock"},
+    {.name = "compress", INT, .unit = "", .def = "0", IN(0, 9),
+     .offset = CFG(compress),
+     .doc = "gzip level of the snapshot datasets (chunked); 0 = uncompressed"},
+};
+
+static const struct config_key checkpoint_keys[] = {
+    {.name = "every_steps", LONG, .unit = "steps", .def = "0", GE(0),
+     .offset = CFG(ckpt_steps), .doc = "steps between checkpoints; 0 = none by steps"},
+    {.name = "every_time", DOUBLE, .unit = "s", .def = "0", GE(0),
+     .offset = CFG(ckpt_time),
+     .doc = "simulated push time between checkpoints; 0 = none by time"},
+    {.name = "every_wall", DOUBLE, .unit = "s (wall clock)", .def = "1800", GE(0),
+     .offset = CFG(ckpt_wall),
+     .doc = "wall-clock time between checkpoints; 0 = none by wall clock"},
+    {.name = "keep", INT, .unit = "", .def = "2", IN(1, 1000),
+     .offset = CFG(ckpt_keep), .doc = "checkpoints kept; older ones are removed"},
 };
 
 static const struct config_key material_keys[] = {
@@ -356,6 +385,9 @@ const struct config_section config_sections[] = {
           "before the walls move: damped relaxation, K0, or the implicit elastic "
           "equilibrium (docs/geostatic.md)."),
     PLAIN("output", output_keys, "Snapshots and time series."),
+    PLAIN("checkpoint", checkpoint_keys, "Complete state for exact continuation "
+          "(`sandsph run SCENE --restart DIR_OR_FILE`), written atomically into "
+          "<output>/checkpoints; SIGTERM, SIGINT and SIGUSR1 also write one and stop."),
     INSTANCE("material", materials, nmaterials, struct sph_material_config,
              SPH_MAX_MATERIALS, material_keys,
              "One section per material, e.g. [material.sand]; regions name "

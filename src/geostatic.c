@@ -12,8 +12,10 @@ int geostatic_run(struct sph_sim *s, struct sph_output *out) {
   const struct sph_config *c = &s->cfg;
   s->stage = sph_stage_geostatic;
   s->damping = c->geo_damping * s->c_max / s->h;
-  s->step = 0;
-  s->time = 0.0;
+  if (!s->resumed) { /* a restart continues the stage where it stopped */
+    s->step = 0;
+    s->time = 0.0;
+  }
   const int check_every = 20;
   const double g = c->gravity > 0 ? c->gravity : 1.0;
   struct sph_diagnostics d = {0};
@@ -23,8 +25,9 @@ int geostatic_run(struct sph_sim *s, struct sph_output *out) {
   double t0 = MPI_Wtime();
   int converged = 0;
   double ke_rel = 0, a_rel = 0;
-  while (s->step < c->geo_max_steps) {
+  while (s->step < c->geo_max_steps && !s->stop_requested) {
     simulation_step(s);
+    simulation_after_step(s, out);
     if (s->step % check_every == 0 || s->step == c->geo_max_steps) {
       simulation_diagnostics(s, &d);
       ke_rel = d.kinetic / (d.mass * g * s->domain_height + 1e-300);

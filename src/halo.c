@@ -56,17 +56,18 @@ static int owner_of_column(const struct sph_sim *s, int col) {
   return lo;
 }
 
+/* Cells come from the reference positions xr (= x at a normal rebuild). */
 static void set_owned_cells(struct sph_sim *s) {
   struct sph_particles *p = &s->p;
   const struct sph_grid *g = &s->grid;
   for (size_t i = 0; i < p->n; i++) {
-    int col = grid_column_of(g, p->x[0][i]);
+    int col = grid_column_of(g, p->xr[0][i]);
     int lc = col - g->col_lo + 1;
     if (lc < 1 || lc > g->ncx_local - 2)
       sph_error("owned particle %lld at x = %g is in column %d outside the "
                 "rank's columns %d..%d", (long long)p->gid[i], p->x[0][i], col,
                 g->col_lo, g->col_hi - 1);
-    p->cell[i] = lc * g->ncy + grid_row_of(g, p->x[1][i]);
+    p->cell[i] = lc * g->ncy + grid_row_of(g, p->xr[1][i]);
   }
 }
 
@@ -78,7 +79,7 @@ static void migrate(struct sph_sim *s) {
   int *sdisp = sph_calloc(nr + 1, sizeof(int)), *rdisp = sph_calloc(nr + 1, sizeof(int));
   int *dest = sph_malloc((p->n + 1) * sizeof(int));
   for (size_t i = 0; i < p->n; i++) {
-    int r = owner_of_column(s, grid_column_of(&s->grid, p->x[0][i]));
+    int r = owner_of_column(s, grid_column_of(&s->grid, p->xr[0][i]));
     dest[i] = r;
     if (r != s->rank) scount[r]++;
   }
@@ -113,7 +114,9 @@ static void migrate(struct sph_sim *s) {
   free(sbuf); free(rbuf); free(fill);
 }
 
-void halo_rebuild(struct sph_sim *s) {
+void halo_rebuild(struct sph_sim *s) { halo_rebuild_from(s, 0); }
+
+void halo_rebuild_from(struct sph_sim *s, int keep_reference) {
   struct sph_particles *p = &s->p;
   struct sph_grid *g = &s->grid;
   struct sph_halo *h = &s->halo;
@@ -126,7 +129,7 @@ void halo_rebuild(struct sph_sim *s) {
     }
   p->n = keep;
   /* 2. periodic wrap (the same operation on every decomposition) */
-  if (g->periodic_x) {
+  if (g->periodic_x && !keep_reference) {
     const double x0 = g->origin[0], L = g->length[0];
     for (size_t i = 0; i < p->n; i++) {
       double sh = 0.0;
@@ -139,11 +142,12 @@ void halo_rebuild(struct sph_sim *s) {
     }
   }
   /* 3. migration, 4. sort the owned particles */
+  if (!keep_reference)
+    for (size_t i = 0; i < p->n; i++) {
+      p->xr[0][i] = p->x[0][i];
+      p->xr[1][i] = p->x[1][i];
+    }
   if (s->nranks > 1) migrate(s);
-  for (size_t i = 0; i < p->n; i++) {
-    p->xr[0][i] = p->x[0][i];
-    p->xr[1][i] = p->x[1][i];
-  }
   set_owned_cells(s);
   grid_sort_particles(g, p);
   p->n_owned = p->n;
@@ -195,8 +199,8 @@ void halo_rebuild(struct sph_sim *s) {
       size_t i = unpack_record(p, rbuf[side] + (size_t)k * rs);
       p->owned[i] = 0;
       p->x[0][i] += h->shift[side];
-      p->xr[0][i] = p->x[0][i];
-      p->cell[i] = lc * ncy + grid_row_of(g, p->x[1][i]);
+      p->xr[0][i] += h->shift[side];
+      p->cell[i] = lc * ncy + grid_row_of(g, p->xr[1][i]);
     }
     free(sbuf[side]);
     free(rbuf[side]);

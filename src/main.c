@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "sandsph/checkpoint.h"
 #include "sandsph/config.h"
 #include "sandsph/error.h"
 #include "sandsph/output.h"
@@ -19,6 +20,7 @@ static void usage(FILE *f) {
           "usage:\n"
           "  sandsph run SCENE.ini [--output DIR] [--set section.key=value ...]\n"
           "                        [--max-steps N] [--quiet] [--force]\n"
+          "                        [--restart DIR_OR_CHECKPOINT]\n"
           "  sandsph check SCENE.ini [--set ...]   validate the scene, write nothing\n"
           "  sandsph config-reference               every config key (Markdown)\n"
           "  sandsph --help | --version\n\n"
@@ -28,7 +30,12 @@ static void usage(FILE *f) {
           "                      sections as material.sand.friction=30)\n"
           "  --max-steps N       stop the push after N steps\n"
           "  --quiet             no progress lines\n"
-          "  --force             write into DIR even if it holds a run\n\n"
+          "  --force             write into DIR even if it holds a run\n"
+          "  --restart PATH      continue from the newest checkpoint of a run\n"
+          "                      directory (or from one checkpoint file); any\n"
+          "                      rank/thread count continues bit for bit\n\n"
+          "signals: SIGTERM, SIGINT and SIGUSR1 write a checkpoint at the next\n"
+          "step and stop with exit code 0 (so does [run] max_wall_time).\n\n"
           "exit codes: 0 success, 2 bad input, 1 failed run.\n"
           "parallel: mpiexec -n RANKS sandsph run ...; threads per rank from\n"
           "OMP_NUM_THREADS (use mpiexec --bind-to none for threads).\n",
@@ -69,7 +76,7 @@ int main(int argc, char **argv) {
   }
   int check_only = !strcmp(cmd, "check");
   if (strcmp(cmd, "run") && !check_only) return bad_usage("unknown command", cmd);
-  const char *scene = NULL, *outdir = NULL;
+  const char *scene = NULL, *outdir = NULL, *restart = NULL;
   long max_steps = 0;
   int quiet = 0, force = 0, nset = 0;
   char **sets = malloc(sizeof(char *) * (size_t)argc);
@@ -92,6 +99,9 @@ int main(int argc, char **argv) {
       quiet = 1;
     } else if (!strcmp(a, "--force")) {
       force = 1;
+    } else if (!strcmp(a, "--restart")) {
+      if (++i >= argc) return bad_usage("--restart needs a run directory or checkpoint file", NULL);
+      restart = argv[i];
     } else if (a[0] == '-') {
       return bad_usage("unknown option", a);
     } else if (!scene) {
@@ -135,7 +145,26 @@ int main(int argc, char **argv) {
     exists = access(probe, F_OK) == 0;
   }
   MPI_Bcast(&exists, 1, MPI_INT, 0, MPI_COMM_WORLD);
-  if (exists && !force) {
+  char ckpt[SPH_PATH_MAX + 64] = "";
+  if (restart) {
+    int bad = sph_rank() == 0 ? checkpoint_find(restart, ckpt, sizeof ckpt) : 0;
+    MPI_Bcast(&bad, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    if (bad) {
+      simulation_free(&sim);
+      MPI_Finalize();
+      return sph_exit_bad_input;
+    }
+    MPI_Bcast(ckpt, sizeof ckpt, MPI_CHAR, 0, MPI_COMM_WORLD);
+    if (!outdir) { /* continue in the run directory the checkpoint belongs to */
+      char *slash = strrchr(ckpt, '/');
+      if (slash && slash - ckpt >= 12 && !strncmp(slash - 12, "/checkpoints", 12))
+        snprintf(cfg.output_dir, sizeof cfg.output_dir, "%.*s", (int)(slash - 12 - ckpt), ckpt);
+      else if (slash && slash - ckpt == 11 && !strncmp(ckpt, "checkpoints", 11))
+        snprintf(cfg.output_dir, sizeof cfg.output_dir, ".");
+      snprintf(sim.cfg.output_dir, sizeof sim.cfg.output_dir, "%s", cfg.output_dir);
+    }
+  }
+  if (exists && !force && !restart) {
     if (sph_rank() == 0)
       fprintf(stderr, "sandsph: %s already holds a run; use --force to overwrite or "
                       "--output for another directory\n", cfg.output_dir);
@@ -143,13 +172,31 @@ int main(int argc, char **argv) {
     MPI_Finalize();
     return sph_exit_bad_input;
   }
-  struct sph_output *out = output_open(cfg.output_dir, &cfg, MPI_COMM_WORLD);
+  struct sph_output *out = output_open_mode(cfg.output_dir, &cfg, MPI_COMM_WORLD, restart != NULL);
   if (!out) {
     simulation_free(&sim);
     MPI_Finalize();
     return sph_exit_failed_run;
   }
-  simulation_run(&sim, out, max_steps);
+  if (restart) {
+    if (checkpoint_read(&sim, ckpt, output_config_text(out)) ||
+        output_resume(out, sim.snapshots_written, sim.total_steps)) {
+      output_close(out);
+      simulation_free(&sim);
+      MPI_Finalize();
+      return sph_exit_bad_input;
+    }
+  }
+  simulation_install_signal_handlers();
+  if (simulation_run(&sim, out, max_steps) < 0) {
+    sph_message("stopped at step %ld; continue with: sandsph run %s --restart %s", sim.total_steps,
+                scene, cfg.output_dir);
+    output_close(out);
+    simulation_free(&sim);
+    free(sets);
+    MPI_Finalize();
+    return 0;
+  }
   sph_message("results in %s (%d snapshots; open snapshots.xdmf in ParaView)",
               output_dir(out), output_snapshot_count(out));
   output_close(out);

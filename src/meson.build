@@ -14,12 +14,15 @@ sandsph_sources = files(
   'integrate.c',        # symplectic Euler step and constitutive update
   'timestep.c',         # CFL time step
   'geostatic.c',        # damped relaxation under gravity
+  'geostatic_k0.c',     # geostatic method dispatch, K0 state, projection, settle
+  'geostatic_implicit.c', # implicit SPH elastic equilibrium with hypre
   'diagnostics.c',      # global measures, deterministic reductions
   'decomposition.c',    # cell columns owned by ranks
   'halo.c',             # ghost exchange and migration
   'output_hdf5.c',      # snapshots
   'output_xdmf.c',      # ParaView index of snapshots
   'output_series.c',    # CSV time series
+  'checkpoint.c',       # complete state: write, find, read, config diff
   'simulation.c',       # the run: stages, time loop, output cadence
   'progress.c',         # progress lines and ETA
 )

@@ -14,6 +14,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 #include <sys/stat.h>
 #include <sys/types.h>
 
@@ -203,7 +204,7 @@ static char *join(const char *dir, const char *name) {
 /* Rank 0's part of output_open. Returns 0 or an errno value after printing
  * the reason. */
 static int open_root(const char *dir, const struct sph_config *cfg,
-                     char **text, FILE **series) {
+                     char **text, FILE **series, int resume) {
   *text = NULL;
   *series = NULL;
   if (make_dirs(dir) != 0) {
@@ -247,10 +248,10 @@ static int open_root(const char *dir, const struct sph_config *cfg,
   free(path);
 
   path = join(dir, "series.csv");
-  f = fopen(path, "w");
+  f = fopen(path, resume ? "a" : "w");
   if (!f) {
     e = errno;
-  } else if (fprintf(f, "%s\n", sph_output_series_header) < 0 || fflush(f) != 0) {
+  } else if ((!resume && fprintf(f, "%s\n", sph_output_series_header) < 0) || fflush(f) != 0) {
     e = errno ? errno : EIO;
     fclose(f);
     f = NULL;
@@ -269,6 +270,11 @@ static int open_root(const char *dir, const struct sph_config *cfg,
 
 struct sph_output *output_open(const char *dir, const struct sph_config *cfg,
                                MPI_Comm comm) {
+  return output_open_mode(dir, cfg, comm, 0);
+}
+
+struct sph_output *output_open_mode(const char *dir, const struct sph_config *cfg,
+                                    MPI_Comm comm, int resume) {
   int rank, nranks;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &nranks);
@@ -276,7 +282,7 @@ struct sph_output *output_open(const char *dir, const struct sph_config *cfg,
   char *text = NULL;
   FILE *series = NULL;
   int status = 0;
-  if (rank == 0) status = open_root(dir, cfg, &text, &series);
+  if (rank == 0) status = open_root(dir, cfg, &text, &series, resume);
   MPI_Bcast(&status, 1, MPI_INT, 0, comm);
   if (status != 0) {
     if (series) fclose(series);
@@ -308,6 +314,8 @@ FILE *output_series_stream(struct sph_output *o) {
 int output_snapshot_count(const struct sph_output *o) { return o->nsnap; }
 
 const char *output_dir(const struct sph_output *o) { return o->dir; }
+
+const char *output_config_text(const struct sph_output *o) { return o->config; }
 
 /* Packs field k of the owned particles into o->buf (row major [n][ncomp]). */
 static void pack(struct sph_output *o, const struct sph_particles *p, int k,
@@ -515,4 +523,86 @@ void output_close(struct sph_output *o) {
   free(o->config);
   free(o->dir);
   free(o);
+}
+
+/* ---- restart ------------------------------------------------------------- */
+
+/* Continues a run directory after a restart from a checkpoint taken at
+ * `step` with `nsnap` snapshots written: later snapshots are removed, the
+ * XDMF index is rebuilt from the kept ones, and the series keeps its rows
+ * up to `step` (the continued run appends the rest). Collective. */
+int output_resume(struct sph_output *o, int nsnap, long step) {
+  int status = 0;
+  if (o->rank == 0) {
+    for (int k = 0; k < nsnap && !status; k++) {
+      struct sph_output_entry e;
+      memset(&e, 0, sizeof e);
+      snprintf(e.file, sizeof e.file, "snap_%05d.h5", k);
+      char *path = join(o->dir, e.file);
+      hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+      if (f < 0) {
+        fprintf(stderr, "[0] error: restart: snapshot %s is missing\n", path);
+        status = 1;
+      } else {
+        double v;
+        long long iv;
+        hid_t a = H5Aopen(f, "time", H5P_DEFAULT);
+        H5Aread(a, H5T_NATIVE_DOUBLE, &v), H5Aclose(a), e.time = v;
+        a = H5Aopen(f, "shortening", H5P_DEFAULT);
+        H5Aread(a, H5T_NATIVE_DOUBLE, &v), H5Aclose(a), e.shortening = v;
+        a = H5Aopen(f, "step", H5P_DEFAULT);
+        H5Aread(a, H5T_NATIVE_LLONG, &iv), H5Aclose(a), e.step = (long)iv;
+        a = H5Aopen(f, "n_particles", H5P_DEFAULT);
+        H5Aread(a, H5T_NATIVE_LLONG, &iv), H5Aclose(a), e.n = iv;
+        H5Fclose(f);
+        if (o->nsnap == o->snap_cap) {
+          o->snap_cap = o->snap_cap ? 2 * o->snap_cap : 16;
+          o->snaps = sph_realloc(o->snaps, o->snap_cap * sizeof *o->snaps);
+        }
+        o->snaps[o->nsnap++] = e;
+      }
+      free(path);
+    }
+    for (int k = nsnap;; k++) { /* snapshots written after the checkpoint */
+      char name[32];
+      snprintf(name, sizeof name, "snap_%05d.h5", k);
+      char *path = join(o->dir, name);
+      int gone = unlink(path) != 0;
+      free(path);
+      if (gone) break;
+    }
+    if (!status) output_xdmf_write(o->dir, o->snaps, o->nsnap);
+    /* series.csv: keep the header and the rows up to the checkpoint step */
+    char *path = join(o->dir, "series.csv");
+    FILE *f = fopen(path, "r");
+    char *keep = NULL;
+    size_t kl = 0;
+    FILE *ms = open_memstream(&keep, &kl);
+    if (f && ms) {
+      char line[4096];
+      int first = 1;
+      while (fgets(line, sizeof line, f)) {
+        if (first || atol(line) <= step) fputs(line, ms);
+        first = 0;
+      }
+    }
+    if (f) fclose(f);
+    if (ms) fclose(ms);
+    if (o->series) fclose(o->series);
+    o->series = fopen(path, "w");
+    if (!o->series || (kl && fwrite(keep, 1, kl, o->series) != kl) || fflush(o->series)) {
+      fprintf(stderr, "[0] error: restart: cannot rewrite %s\n", path);
+      status = 1;
+    }
+    free(keep);
+    free(path);
+  }
+  MPI_Bcast(&status, 1, MPI_INT, 0, o->comm);
+  if (o->rank != 0) { /* only rank 0 writes the index; the others count */
+    o->snap_cap = nsnap + 16;
+    o->snaps = sph_realloc(o->snaps, (size_t)o->snap_cap * sizeof *o->snaps);
+    memset(o->snaps, 0, (size_t)o->snap_cap * sizeof *o->snaps);
+    o->nsnap = nsnap;
+  }
+  return status;
 }

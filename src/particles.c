@@ -40,6 +40,12 @@ int particles_double_arrays(struct sph_particles *p, double **fields[SPH_MAX_FIE
   return n;
 }
 
+const char *const *particles_double_field_names(void) {
+#define NAME_D(f) #f,
+  static const char *const names[] = {DOUBLE_FIELDS(NAME_D) NULL};
+  return names;
+}
+
 void particles_reserve(struct sph_particles *p, size_t cap) {
   if (cap <= p->capacity) return;
   size_t c = p->capacity ? p->capacity : 1024;

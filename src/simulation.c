@@ -4,9 +4,12 @@
 
 #include <math.h>
 #include <omp.h>
+#include <signal.h>
 #include <string.h>
 
+#include "sandsph/checkpoint.h"
 #include "sandsph/error.h"
+#include "sandsph/geostatic.h"
 #include "sandsph/output.h"
 #include "sandsph/progress.h"
 
@@ -180,6 +183,7 @@ void simulation_step(struct sph_sim *s) {
     double t2 = MPI_Wtime();
     halo_exchange(s, halo_walls);
     t_halo = (t1 - t0) + (MPI_Wtime() - t2);
+    artificial_stress_compute(s, 0, p->n);
     sph_rates_compute(s, b, e);
     integrate_advance(s, b, e);
     block_maxima(p, b, e, mx[0]);
@@ -205,6 +209,7 @@ void simulation_step(struct sph_sim *s) {
           size_t b, e;
           block_range(s, k, nb, &b, &e);
           walls_extrapolate(s, b, e);
+          artificial_stress_compute(s, b, e);
         }
       } else {
 #pragma omp task depend(out : dep_ext[k + 1])
@@ -212,6 +217,7 @@ void simulation_step(struct sph_sim *s) {
           size_t b, e;
           block_range(s, k, nb, &b, &e);
           walls_extrapolate(s, b, e);
+          artificial_stress_compute(s, b, e);
         }
       }
     }
@@ -221,6 +227,9 @@ void simulation_step(struct sph_sim *s) {
       double tw = MPI_Wtime();
       halo_exchange(s, halo_walls);
       t_halo += MPI_Wtime() - tw;
+      const struct sph_halo *h = &s->halo;
+      artificial_stress_compute(s, h->recv_begin[0], h->recv_end[0]);
+      artificial_stress_compute(s, h->recv_begin[1], h->recv_end[1]);
     }
     for (int k = 0; k < nb; k++) {
 #pragma omp task depend(in : dep_ext[k], dep_ext[k + 1], dep_ext[k + 2], tok_walls) \
@@ -272,6 +281,40 @@ void simulation_step(struct sph_sim *s) {
   s->t_rebuild += t6 - t5;
 }
 
+/* timings.json: the push stage's cost, for benchmarks. Times are the
+ * maximum and mean over ranks; halo = time inside halo messages (waiting
+ * for the neighbour included), compute = the passes, rebuild = neighbour
+ * rebuilds, migration and re-splits. */
+static void write_timings(struct sph_sim *s, struct sph_output *out, double wall, double pps,
+                          long migrated) {
+  double t[3] = {s->t_halo, s->t_compute, s->t_rebuild}, tmax[3], tsum[3];
+  MPI_Allreduce(t, tmax, 3, MPI_DOUBLE, MPI_MAX, s->comm);
+  MPI_Allreduce(t, tsum, 3, MPI_DOUBLE, MPI_SUM, s->comm);
+  double bytes = s->halo.bytes_sent, bytes_sum;
+  MPI_Allreduce(&bytes, &bytes_sum, 1, MPI_DOUBLE, MPI_SUM, s->comm);
+  double imb = s->nranks > 1 ? decomposition_imbalance(s) : 0.0;
+  if (s->rank != 0) return;
+  char path[SPH_PATH_MAX + 32];
+  snprintf(path, sizeof path, "%s/timings.json", output_dir(out));
+  FILE *f = fopen(path, "w");
+  if (!f) {
+    sph_message("warning: cannot write %s", path);
+    return;
+  }
+  fprintf(f, "{\n  \"ranks\": %d,\n  \"threads\": %d,\n  \"particles\": %lld,\n"
+             "  \"steps\": %ld,\n  \"wall_s\": %.6g,\n  \"particle_steps_per_s\": %.6g,\n"
+             "  \"halo_s_max\": %.6g,\n  \"halo_s_mean\": %.6g,\n"
+             "  \"compute_s_max\": %.6g,\n  \"compute_s_mean\": %.6g,\n"
+             "  \"rebuild_s_max\": %.6g,\n  \"rebuilds\": %ld,\n  \"migrations\": %ld,\n"
+             "  \"rebalances\": %ld,\n  \"imbalance\": %.6g,\n"
+             "  \"halo_bytes_per_step\": %.6g\n}\n",
+          s->nranks, omp_get_max_threads(), (long long)(s->n_soil_global + s->n_wall_global),
+          s->step, wall, pps, tmax[0], tsum[0] / s->nranks, tmax[1], tsum[1] / s->nranks,
+          tmax[2], s->rebuilds, migrated, s->rebalances, imb,
+          s->step > 0 ? bytes_sum / s->step : 0.0);
+  fclose(f);
+}
+
 static int push_done(const struct sph_sim *s, long max_steps) {
   const struct sph_config *c = &s->cfg;
   if (max_steps > 0 && s->step >= max_steps) return 1;
@@ -291,37 +334,132 @@ static double push_fraction(const struct sph_sim *s, long max_steps) {
   return f;
 }
 
-long simulation_run(struct sph_sim *s, struct sph_output *out, long max_steps) {
+static volatile sig_atomic_t signal_received = 0;
+
+static void on_signal(int sig) { signal_received = sig; }
+
+void simulation_install_signal_handlers(void) {
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGTERM, &sa, NULL);
+  sigaction(SIGINT, &sa, NULL);
+  sigaction(SIGUSR1, &sa, NULL);
+}
+
+/* Cadence decisions that depend on a clock or a signal, agreed by all
+ * ranks (rank 0's clock, any rank's signal) at every step. */
+static void control_flags(struct sph_sim *s) {
+  const struct sph_config *c = &s->cfg;
+  double now = MPI_Wtime();
+  double f[4] = {0, 0, 0, 0};
+  f[0] = signal_received != 0;
+  if (s->rank == 0) {
+    f[1] = c->max_wall_time > 0 && now - s->wall_start >= c->max_wall_time;
+    f[2] = c->ckpt_wall > 0 && now - s->wall_last_ckpt >= c->ckpt_wall;
+    f[3] = c->snapshot_wall > 0 && now - s->wall_last_snap >= c->snapshot_wall;
+  }
+  MPI_Allreduce(MPI_IN_PLACE, f, 4, MPI_DOUBLE, MPI_MAX, s->comm);
+  if (f[0] > 0 || f[1] > 0) {
+    if (!s->stop_requested)
+      sph_message("%s: writing a checkpoint and stopping at step %ld",
+                  f[0] > 0 ? "signal received" : "run.max_wall_time reached", s->total_steps);
+    s->stop_requested = 1;
+  }
+  s->ckpt_due = f[2] > 0;
+  s->snap_wall_due = f[3] > 0;
+}
+
+/* After every step of either stage: checkpoints by steps, push time and
+ * wall clock, and the stop request. */
+void simulation_after_step(struct sph_sim *s, struct sph_output *out) {
+  const struct sph_config *c = &s->cfg;
+  control_flags(s);
+  if (!out) return;
+  int due = s->stop_requested || s->ckpt_due ||
+            (c->ckpt_steps > 0 && s->total_steps - s->last_ckpt_step >= c->ckpt_steps) ||
+            (c->ckpt_time > 0 && s->stage == sph_stage_push && s->time >= s->next_ckpt_time);
+  if (!due) return;
+  if (c->ckpt_time > 0)
+    while (s->next_ckpt_time <= s->time) s->next_ckpt_time += c->ckpt_time;
+  double t0 = MPI_Wtime();
+  if (checkpoint_write(s, output_dir(out), output_config_text(out)))
+    sph_error("stopping at step %ld: the checkpoint could not be written (disk full?); "
+              "the previous checkpoint in %s/checkpoints is intact", s->total_steps,
+              output_dir(out));
+  s->t_output += MPI_Wtime() - t0;
+  s->wall_last_ckpt = MPI_Wtime();
+}
+
+/* The push starts from rest at time 0, displacements measured from here. */
+static void push_start(struct sph_sim *s, struct sph_output *out) {
   const struct sph_config *c = &s->cfg;
   struct sph_diagnostics d;
-  if (s->stage == sph_stage_geostatic) geostatic_run(s, out);
   s->stage = sph_stage_push;
   s->step = 0;
   s->time = 0.0;
   s->damping = 0.0;
+  s->next_snap_shortening = c->snapshot_shortening > 0 ? c->snapshot_shortening : INFINITY;
+  s->next_snap_time = c->snapshot_time > 0 ? c->snapshot_time : INFINITY;
+  s->next_ckpt_time = c->ckpt_time > 0 ? c->ckpt_time : INFINITY;
   simulation_diagnostics(s, &d);
   if (out) {
     output_series(out, &d);
-    if (c->snapshot_geostatic) output_snapshot(out, &s->p, &d);
+    if (c->snapshot_geostatic) {
+      output_snapshot(out, &s->p, &d);
+      s->snapshots_written++;
+    }
   }
+}
+
+long simulation_run(struct sph_sim *s, struct sph_output *out, long max_steps) {
+  const struct sph_config *c = &s->cfg;
+  struct sph_diagnostics d;
+  s->wall_start = s->wall_last_ckpt = s->wall_last_snap = MPI_Wtime();
+  s->stop_requested = 0;
+  if (s->stage == sph_stage_geostatic) {
+    if (s->resumed) geostatic_run(s, out); /* a damped stage continues */
+    else geostatic_start(s, out);          /* by [geostatic] method */
+    if (s->stop_requested) return -1;
+    push_start(s, out);
+  } else if (!s->resumed) {
+    push_start(s, out);
+  }
+  s->t_halo = s->t_compute = s->t_rebuild = s->t_output = 0.0; /* push stage only */
+  s->halo.bytes_sent = 0.0;
   struct sph_progress pr;
   progress_start(&pr, s->quiet ? 0 : c->progress_interval,
                  (double)(s->n_soil_global + s->n_wall_global), s->total_steps);
-  double next_sh = c->snapshot_shortening > 0 ? c->snapshot_shortening : INFINITY;
-  double next_t = c->snapshot_time > 0 ? c->snapshot_time : INFINITY;
+  double vwall = 0.0;
+  for (int w = 0; w < s->nwalls; w++)
+    vwall = fmax(vwall, hypot(s->walls[w].velocity[0], s->walls[w].velocity[1]));
+  const double v_limit = 10.0 * (vwall + sqrt(2.0 * c->gravity * s->domain_height) + 1e-3);
+  const double dt_floor = 1e-4 * c->cfl * s->h / s->c_max;
   double t_start = MPI_Wtime();
+  long steps_start = s->step;
   int wrote_last = 1;
   while (!push_done(s, max_steps)) {
     simulation_step(s);
+    if (s->v_max > v_limit)
+      sph_error("numerical blow-up at step %ld (t = %g s): the fastest particle moves at %g m/s, "
+                "more than 10x free fall from the domain height plus the wall speed (%g m/s): "
+                "kinetic energy grows without load. Reduce [time] cfl.",
+                s->total_steps, s->time, s->v_max, v_limit / 10);
+    if (c->dt_fixed <= 0 && s->dt < dt_floor)
+      sph_error("numerical blow-up at step %ld (t = %g s): the time step collapsed to %g s "
+                "(< 1e-4 of the elastic CFL step); max |a| = %g m/s^2",
+                s->total_steps, s->time, s->dt, s->a_max);
     wrote_last = 0;
-    int snap = 0;
-    if (s->shortening >= next_sh - 1e-12) {
+    int snap = s->snap_wall_due;
+    if (s->shortening >= s->next_snap_shortening - 1e-12) {
       snap = 1;
-      while (next_sh <= s->shortening + 1e-12) next_sh += c->snapshot_shortening;
+      while (s->next_snap_shortening <= s->shortening + 1e-12)
+        s->next_snap_shortening += c->snapshot_shortening;
     }
-    if (s->time >= next_t) {
+    if (s->time >= s->next_snap_time) {
       snap = 1;
-      while (next_t <= s->time) next_t += c->snapshot_time;
+      while (s->next_snap_time <= s->time) s->next_snap_time += c->snapshot_time;
     }
     if (out && (snap || s->step % c->series_interval == 0)) {
       simulation_diagnostics(s, &d);
@@ -329,27 +467,34 @@ long simulation_run(struct sph_sim *s, struct sph_output *out, long max_steps) {
       if (snap) {
         double t0 = MPI_Wtime();
         output_snapshot(out, &s->p, &d);
+        s->snapshots_written++;
         s->t_output += MPI_Wtime() - t0;
+        s->wall_last_snap = MPI_Wtime();
         wrote_last = 1;
       }
     }
+    simulation_after_step(s, out);
+    if (s->stop_requested) return -1;
     progress_report(&pr, "push", s->total_steps, s->time, s->shortening, s->dt,
                     push_fraction(s, max_steps), 0);
   }
   double wall = MPI_Wtime() - t_start;
   if (out && !wrote_last) {
     simulation_diagnostics(s, &d);
-    output_series(out, &d);
+    if (s->step % c->series_interval != 0) output_series(out, &d); /* else just written */
     output_snapshot(out, &s->p, &d);
+    s->snapshots_written++;
   }
   long migrated = s->migrated;
   MPI_Allreduce(MPI_IN_PLACE, &migrated, 1, MPI_LONG, MPI_SUM, s->comm);
   sph_message("decomposition: %ld rebalances, last imbalance %.3f (max/mean cost - 1)",
               s->rebalances, s->imbalance);
-  double pps = s->step * (double)(s->n_soil_global + s->n_wall_global) / (wall + 1e-12);
+  long steps = s->step - steps_start;
+  double pps = steps * (double)(s->n_soil_global + s->n_wall_global) / (wall + 1e-12);
   sph_message("push done: %ld steps, t = %.5g s, shortening = %.4g cm, %.1f s wall, "
               "%.3g particle-steps/s (%d ranks), %ld rebuilds, %ld migrations, halo %.1f%%",
               s->step, s->time, 100 * s->shortening, wall, pps, s->nranks, s->rebuilds, migrated,
               100.0 * s->t_halo / (s->t_halo + s->t_compute + s->t_rebuild + 1e-12));
+  if (out) write_timings(s, out, wall, pps, migrated);
   return s->step;
 }

@@ -8,12 +8,15 @@
 
 #include "sandsph/simulation.h"
 
-/* Gray-Monaghan R for every particle (owned and ghost) from its stress. */
-static void artificial_stress_compute(struct sph_sim *s) {
+/* Gray-Monaghan R from the stress of the particles [begin, end): for a
+ * block right after its wall stresses are extrapolated, for the ghosts
+ * once the wall halo is in. */
+void artificial_stress_compute(struct sph_sim *s, size_t begin, size_t end) {
   struct sph_particles *p = &s->p;
   const double eps = s->cfg.as_epsilon;
+  if (!s->cfg.artificial_stress) return;
 #pragma omp parallel for schedule(static)
-  for (size_t i = 0; i < p->n; i++) {
+  for (size_t i = begin; i < end; i++) {
     double sxx = p->sig[S_XX][i], syy = p->sig[S_YY][i], sxy = p->sig[S_XY][i];
     double c = 0.5 * (sxx + syy), d = 0.5 * (sxx - syy);
     double r = sqrt(d * d + sxy * sxy);
@@ -42,7 +45,6 @@ void sph_rates_compute(struct sph_sim *s, size_t begin, size_t end) {
    * lattice soil and walls sit one spacing apart, so it is idle there) */
   const double rep_r0 = 0.75 * s->spacing, rep_r02 = rep_r0 * rep_r0;
   const double rep_k = s->cfg.wall_repulsion * s->c_max * s->c_max / s->spacing;
-  if (art) artificial_stress_compute(s);
 
 #pragma omp parallel for schedule(dynamic, 64)
   for (size_t i = begin; i < end; i++) {

@@ -17,3 +17,6 @@ subdir('unit')      # kernel, Drucker-Prager, critical taper
 subdir('config')    # bad-input table, config reference in sync with schema
 subdir('output')    # HDF5/XDMF read-back
 subdir('physics')   # scenes: elastic layer, heap, stable wedge, determinism
+subdir('geostatic') # [geostatic] method: implicit layer, wedge start, config
+subdir('restart')   # checkpoints, restart, signals, blow-ups, disk full
+subdir('analysis')

@@ -140,6 +140,15 @@ struct sph_config {
   double snapshot_time;        /* s between snapshots, 0 = none by time */
   long series_interval;        /* steps between CSV rows */
   int snapshot_geostatic;      /* write the state at the end of the geostatic stage */
+  double snapshot_wall;        /* s of wall clock between snapshots, 0 = none */
+  int compress;                /* gzip level for snapshot datasets, 0 = none */
+
+  /* [checkpoint] */
+  long ckpt_steps;             /* steps between checkpoints, 0 = none */
+  double ckpt_time;            /* s of simulated time between checkpoints */
+  double ckpt_wall;            /* s of wall clock between checkpoints */
+  int ckpt_keep;               /* checkpoints kept (oldest removed) */
+  double max_wall_time;        /* [run]: checkpoint and stop before this, 0 = none */
 
   int nmaterials, nregions, nwalls;
   struct sph_material_config materials[SPH_MAX_MATERIALS];

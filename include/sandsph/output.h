@@ -33,9 +33,17 @@ void output_snapshot(struct sph_output *o, const struct sph_particles *p,
 /* Appends one row to series.csv (rank 0 writes; values already reduced). */
 void output_series(struct sph_output *o, const struct sph_diagnostics *d);
 
+/* output_open for a restart (resume = 1): series.csv is kept, not truncated. */
+struct sph_output *output_open_mode(const char *dir, const struct sph_config *cfg,
+                                    MPI_Comm comm, int resume);
+/* Continues a run directory after a restart (see output_hdf5.c). */
+int output_resume(struct sph_output *o, int nsnap, long step);
+
 /* Number of snapshots written so far. */
 int output_snapshot_count(const struct sph_output *o);
 const char *output_dir(const struct sph_output *o);
+/* The resolved config text stored in every file. */
+const char *output_config_text(const struct sph_output *o);
 
 void output_close(struct sph_output *o);
 

@@ -62,5 +62,7 @@ void particles_copy(struct sph_particles *p, size_t dst, size_t src);
  * that must not forget a field); returns their number (<= SPH_MAX_FIELDS). */
 #define SPH_MAX_FIELDS 64
 int particles_double_arrays(struct sph_particles *p, double **fields[SPH_MAX_FIELDS]);
+/* Their names, in the same order, NULL-terminated ("x[0]", "sig[3]", ...). */
+const char *const *particles_double_field_names(void);
 
 #endif

@@ -83,6 +83,16 @@ struct sph_sim {
   char *task_deps;      /* dependency tokens of the task blocks */
   double (*task_maxima)[3]; /* per task block: displacement^2, v^2, a^2 */        /* particles moved to another rank (this rank received) */
 
+  /* output and checkpoint cadence (part of the checkpointed state) */
+  double next_snap_shortening, next_snap_time;
+  int snapshots_written;
+  int resumed;          /* state came from a checkpoint */
+  double next_ckpt_time;
+  long last_ckpt_step;
+  volatile int stop_requested; /* signal or wall-time limit: checkpoint and stop */
+  int ckpt_due, snap_wall_due;
+  double wall_start, wall_last_ckpt, wall_last_snap;
+
   /* timings (s) */
   double t_halo, t_rebuild, t_compute, t_output;
 };
@@ -94,8 +104,15 @@ int simulation_init(struct sph_sim *s, const struct sph_config *cfg,
 void simulation_free(struct sph_sim *s);
 
 /* Geostatic stage then push; writes through `out` (may be NULL). Returns
- * the number of push steps taken. max_steps > 0 limits the push steps. */
+ * the number of push steps taken, or -1 when it stopped early on a signal
+ * or run.max_wall_time (after writing a checkpoint). max_steps > 0 limits
+ * the push steps. */
 long simulation_run(struct sph_sim *s, struct sph_output *out, long max_steps);
+
+/* SIGTERM, SIGINT, SIGUSR1: checkpoint at the next step and stop. */
+void simulation_install_signal_handlers(void);
+/* Checkpoint cadence and stop requests, after every step of either stage. */
+void simulation_after_step(struct sph_sim *s, struct sph_output *out);
 
 /* One explicit step of the current stage (halo, passes, update). */
 void simulation_step(struct sph_sim *s);
@@ -107,10 +124,15 @@ void scene_build(struct sph_sim *s, int *nerrors);
 void walls_set_motion(struct sph_sim *s, double t, double *disp_out);
 void walls_extrapolate(struct sph_sim *s, size_t begin, size_t end);
 void sph_rates_compute(struct sph_sim *s, size_t begin, size_t end);
+void artificial_stress_compute(struct sph_sim *s, size_t begin, size_t end);
 void integrate_advance(struct sph_sim *s, size_t begin, size_t end);
 double timestep_compute(const struct sph_sim *s);
 void decomposition_uniform(struct sph_sim *s);
 int decomposition_balance(struct sph_sim *s, double trigger);
+/* Re-bins, migrates and rebuilds ghosts. keep_reference = 1 bins by the
+ * positions of the last rebuild (restart), else the current positions
+ * become the new reference. */
+void halo_rebuild_from(struct sph_sim *s, int keep_reference);
 void halo_rebuild(struct sph_sim *s);
 void halo_exchange(struct sph_sim *s, int fields);
 void halo_post(struct sph_sim *s, int fields);

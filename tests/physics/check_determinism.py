@@ -66,4 +66,16 @@ for ranks, threads in ((3, 1), (4, 2)):
     rep.check(rebalances > 0 and not diff,
               "%dx%d with load balancing: %d re-splits, final state bit-identical to 1x1%s"
               % (ranks, threads, rebalances, "" if not diff else " (differ: %s)" % ", ".join(diff)))
+
+# Optional terms on: Gray-Monaghan artificial stress, cubic spline, free-slip
+# walls, isotropic wall stress.
+opts = ["sph.artificial_stress=true", "kernel.type=cubic_spline", "wall.left.slip=freeslip",
+        "walls.stress_extrapolation=isotropic"]
+oref_dir, _, _ = run(1, 1, opts)
+oref = scenelib.load(scenelib.snapshots(oref_dir)[-1])
+d, _, _ = run(3, 2, opts)
+snap = scenelib.load(scenelib.snapshots(d)[-1])
+diff = [k for k in oref if k != "attrs" and not np.array_equal(oref[k], snap[k])]
+rep.check(not diff, "3x2 with artificial stress, cubic spline, free slip, isotropic wall stress: "
+          "bit-identical to 1x1%s" % ("" if not diff else " (differ: %s)" % ", ".join(diff)))
 rep.finish()

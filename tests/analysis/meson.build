@@ -1,0 +1,14 @@
+# Analysis tools (tools/sandsph_analysis.py, analyze_run.py, critical_taper.py,
+# plot_studies.py) on synthetic data, and every config/ scene runs a few
+# steps. Suite 'analysis'; each test prints 'N passed, N failed'.
+analysis_env = test_env
+foreach t : [
+    ['critical-taper', 'test_critical_taper.py', [], 30],
+    ['slope', 'test_slope.py', [], 60],
+    ['thrusts', 'test_thrusts.py', [], 60],
+    ['tools', 'test_tools.py', [], 60],
+    ['scenes', 'test_scenes.py', [sandsph_exe, meson.project_source_root() / 'config'], 180],
+  ]
+  test('analysis-' + t[0], python3, args: [files(t[1])] + t[2], env: analysis_env,
+       suite: 'analysis', timeout: t[3], is_parallel: t[0] != 'scenes')
+endforeach

@@ -1,0 +1,66 @@
+"""Surface slope measurement (tools/sandsph_analysis.py) on synthetic
+wedges of particles on a lattice: the robust slope of a single wedge of
+10, 20 and 30 degrees within 0.3 deg (2.5 mm lattice with a 20 cm wedge,
+1.25 mm with a 15 cm one, two lattice phases), a protruding thrust
+sheet (a bump 2-3 spacings high, 1.5-2 cm long, at three places on the
+flank) changes it by less than 1 deg, the tilt correction, the toe, and a
+doubly vergent wedge (prowedge and retrowedge) within 0.3 deg."""
+import time
+
+import numpy as np
+
+import synth
+import sandsph_analysis as sa
+
+rep = synth.Report("slope")
+t0 = time.time()
+WALL = 0.3575
+for d, length in ((0.0025, 0.20), (0.00125, 0.15)):
+    for alpha in (10.0, 20.0, 30.0):
+        errs, changes = [], []
+        for phase in (0.0, 0.53):
+            L = length + phase * d
+            x, y, y0 = synth.single_wedge_particles(alpha, d, wall=WALL, length=L)
+            r = sa.single_wedge(x, y, d, y0, WALL)
+            errs.append(r["taper"] - alpha)
+            xt = WALL - L
+            for frac in (0.3, 0.5, 0.7):
+                for h, bl in ((0.005, 0.015), (0.0075, 0.02)):
+                    xb, yb, _ = synth.single_wedge_particles(
+                        alpha, d, wall=WALL, length=L,
+                        bump=(xt + frac * L - bl / 2, xt + frac * L + bl / 2, h))
+                    rb = sa.single_wedge(xb, yb, d, y0, WALL)
+                    changes.append(rb["taper"] - r["taper"])
+        e, c = np.abs(errs).max(), np.abs(changes).max()
+        rep.check(e <= 0.3, "spacing %g mm, %g deg wedge %g cm long: max error %.3f deg over 2 lattice phases"
+                  % (1e3 * d, alpha, 100 * length, e))
+        rep.check(c < 1.0, "spacing %g mm, %g deg: a protruding thrust sheet changes the slope by at most %.3f deg (%d cases)"
+                  % (1e3 * d, alpha, c, len(changes)))
+
+# the toe where the wedge meets the layer top, the tilt correction
+d = 0.00125
+x, y, y0 = synth.single_wedge_particles(15.0, d, wall=WALL, length=0.15)
+r = sa.single_wedge(x, y, d, y0, WALL, tilt=5.0)
+rep.check(abs(r["toe_fit_x"] - (WALL - 0.15)) < 2 * d,
+          "geometric toe at %.4f m (true %.4f), threshold toe %.4f m" % (r["toe_fit_x"], WALL - 0.15, r["toe_x"]))
+rep.check(abs(r["alpha"] - (r["taper"] - 5.0)) < 1e-12 and abs(r["taper"] - 15) < 0.3,
+          "tilt 5: taper %.3f, alpha = taper - tilt = %.3f" % (r["taper"], r["alpha"]))
+rep.check(abs(r["height"] - 0.15 * np.tan(np.radians(15))) < 1.5 * d,
+          "wedge height %.4f m (true %.4f)" % (r["height"], 0.15 * np.tan(np.radians(15))))
+
+# doubly vergent
+for d in (0.0025, 0.00125):
+    for ap, arr in ((20.0, 30.0), (8.0, 28.0)):
+        x, y, y0 = synth.doubly_vergent_particles(ap, arr, d)
+        r = sa.doubly_vergent(x, y, d, y0)
+        rep.check(abs(r["alpha_p"] - ap) <= 0.3 and abs(r["alpha_r"] - arr) <= 0.3,
+                  "doubly vergent, spacing %g mm: alpha_p %.3f (%g), alpha_r %.3f (%g), crest x %.3f, height %.4f"
+                  % (1e3 * d, r["alpha_p"], ap, r["alpha_r"], arr, r["crest_x"], r["height"]))
+# the original helpers still work
+xs, ts = sa.surface_profile(x, y, d)
+rep.check(len(xs) > 10 and abs(sa.fit_slope_deg(np.array([0.0, 1.0]), np.array([0.0, 1.0])) - 45) < 1e-9,
+          "surface_profile / fit_slope_deg unchanged")
+a, b, w = sa.robust_line(np.arange(20.0), 2 * np.arange(20.0) + np.r_[np.zeros(15), 50 * np.ones(5)])
+rep.check(abs(a - 2) < 1e-9 and w[-5:].sum() == 0, "robust_line rejects 25 %% outliers (slope %.6f)" % a)
+print("slope: %.1f s" % (time.time() - t0))
+rep.finish()

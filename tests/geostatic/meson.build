@@ -1,0 +1,16 @@
+# [geostatic] method = damped | k0 | implicit (docs/geostatic.md): the
+# implicit elastic state of a flat layer on 1 and 2 ranks, how quietly the
+# stable wedge starts pushing (implicit against k0), and the config checks.
+geostatic_env = test_env
+test('geostatic-config', python3,
+     args: [files('check_config.py'), sandsph_exe, hypre_dep.found() ? 'true' : 'false'],
+     env: geostatic_env, suite: 'geostatic', timeout: 60)
+if hypre_dep.found()
+  foreach t : [
+      ['implicit-layer', 'check_implicit_layer.py'],
+      ['wedge-start', 'check_wedge_start.py'],
+    ]
+    test('geostatic-' + t[0], python3, args: [files(t[1]), sandsph_exe],
+         env: geostatic_env, suite: 'geostatic', timeout: 120, is_parallel: false)
+  endforeach
+endif

@@ -1,0 +1,138 @@
+"""Long runs that survive (issue: checkpoints, restart, signals, blow-ups).
+
+A. SIGKILL half-way through writing a checkpoint: the previous checkpoint
+   is the newest valid one, restarts, and the run ends bit-identical to an
+   uninterrupted run.
+B. SIGTERM: the run checkpoints at the next step and exits 0; restarted on
+   2 ranks it ends bit-identical to the uninterrupted 1-rank run.
+C. A run driven unstable (cfl far too large): exit code 1, a message with
+   the step, the particle and the reason; its last checkpoint restarts
+   (with a sane cfl).
+D. The disk fills up (a 1 MiB tmpfs): the run stops with a non-zero exit
+   code and a message; no snapshot or checkpoint under a final name is
+   half-written; the newest checkpoint restarts elsewhere.
+"""
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+import h5py
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "physics"))
+import scenelib  # noqa: E402
+
+exe = sys.argv[1]
+scene = os.path.join(scenelib.HERE, "determinism.ini")
+rep = scenelib.Report("restart")
+ENV = dict(scenelib.ENV, OMP_NUM_THREADS="1", OMP_WAIT_POLICY="passive", OMPI_MCA_mpi_yield_when_idle="1")
+COMMON = ["--set", "run.max_steps=3000", "--set", "output.snapshot_time=0.02"]
+SLOW = ["--set", "wall.mobile.velocity=-0.1 0", "--set", "run.max_steps=10000", "--set", "output.snapshot_time=0.05"]
+
+
+def sandsph(args, ranks=1, env=None, check=False):
+    cmd = [exe, "run", scene] + args
+    if ranks > 1:
+        cmd = ["mpiexec", "-n", str(ranks), "--oversubscribe", "--bind-to", "none"] + cmd
+    r = subprocess.run(cmd, env=env or ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if check and r.returncode != 0:
+        print(r.stdout)
+        raise RuntimeError("failed: %s" % " ".join(cmd))
+    return r
+
+
+def final_state(d):
+    return scenelib.load(scenelib.snapshots(d)[-1])
+
+
+def same(a, b):
+    return [k for k in a if k != "attrs" and not np.array_equal(a[k], b[k])]
+
+
+ref = tempfile.mkdtemp(prefix="sandsph-ref-")
+sandsph(["--output", ref, "--force"] + COMMON, check=True)
+ref_state = final_state(ref)
+ref_series = open(os.path.join(ref, "series.csv")).read()
+
+# A: SIGKILL during the second checkpoint
+d = tempfile.mkdtemp(prefix="sandsph-kill-")
+env = dict(ENV, SANDSPH_FAULT_KILL_IN_CHECKPOINT="2")
+r = sandsph(["--output", d, "--force", "--set", "checkpoint.every_steps=700"] + COMMON, env=env)
+ck = sorted(os.listdir(os.path.join(d, "checkpoints")))
+rep.check(r.returncode == -signal.SIGKILL and any(n.endswith(".tmp") for n in ck),
+          "A: killed while writing checkpoint 2 (exit %d), left %s" % (r.returncode, ck))
+r = sandsph(["--restart", d, "--set", "checkpoint.every_steps=700"] + COMMON)
+print(r.stdout)
+ok = r.returncode == 0 and "ckpt_0000000700.h5" in r.stdout
+diff = same(ref_state, final_state(d)) if ok else ["(restart failed)"]
+rep.check(ok and not diff, "A: restarted from the previous checkpoint (step 700) and ended "
+          "bit-identical to the uninterrupted run%s" % ("" if not diff else ": " + ", ".join(diff)))
+rep.check(open(os.path.join(d, "series.csv")).read() == ref_series, "A: series.csv identical")
+
+# B: SIGTERM on 1 rank, restart on 2 ranks
+d = tempfile.mkdtemp(prefix="sandsph-term-")
+p = subprocess.Popen([exe, "run", scene, "--output", d, "--force"] + SLOW,
+                     env=ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+time.sleep(1.5)
+p.send_signal(signal.SIGTERM)
+out, _ = p.communicate(timeout=120)
+print(out)
+rep.check(p.returncode == 0 and "writing a checkpoint and stopping" in out,
+          "B: SIGTERM -> checkpoint and exit 0 (exit %d)" % p.returncode)
+ref2 = tempfile.mkdtemp(prefix="sandsph-ref2-")
+sandsph(["--output", ref2, "--force"] + SLOW, check=True)
+r = sandsph(["--restart", d] + SLOW, ranks=2)
+print(r.stdout)
+diff = same(final_state(ref2), final_state(d)) if r.returncode == 0 else ["(restart failed)"]
+rep.check(not diff, "B: restarted on 2 ranks, final state bit-identical to the uninterrupted "
+          "1-rank run%s" % ("" if not diff else ": " + ", ".join(diff)))
+
+# C: unstable on purpose
+d = tempfile.mkdtemp(prefix="sandsph-unstable-")
+r = sandsph(["--output", d, "--force", "--set", "time.cfl=1.8", "--set", "checkpoint.every_steps=20",
+             "--set", "geostatic.enabled=false"] + COMMON)
+print(r.stdout[-2000:])
+rep.check(r.returncode == 1 and "numerical blow-up at step" in r.stdout and "particle" in r.stdout,
+          "C: cfl = 1.8 stops with exit 1 and a blow-up message naming the step and particle")
+r2 = sandsph(["--restart", d, "--set", "time.cfl=0.2", "--set", "geostatic.enabled=false",
+             "--max-steps", "50"] + COMMON[2:])
+print(r2.stdout)
+rep.check(r2.returncode == 0 and "restarted from" in r2.stdout,
+          "C: the last checkpoint before the blow-up restarts (with cfl = 0.2)")
+
+# D: disk full
+mnt = tempfile.mkdtemp(prefix="sandsph-full-")
+m = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=1m", "tmpfs", mnt], stderr=subprocess.PIPE, text=True)
+if m.returncode != 0:
+    print("restart: D cannot run here (mount tmpfs failed: %s)" % m.stderr.strip())
+    rep.check(False, "D: disk-full test needs a tmpfs mount (run as root)")
+else:
+    try:
+        d = os.path.join(mnt, "run")
+        r = sandsph(["--output", d, "--set", "checkpoint.every_steps=300", "--set", "run.max_steps=100000",
+                     "--set", "output.snapshot_time=0.002"])
+        print(r.stdout[-1500:])
+        rep.check(r.returncode != 0 and ("No space" in r.stdout or "disk full" in r.stdout or "failed" in r.stdout),
+                  "D: disk full stops the run with exit %d and a message" % r.returncode)
+        bad = []
+        for root, _, files in os.walk(d):
+            for f in files:
+                if f.endswith(".h5"):
+                    try:
+                        with h5py.File(os.path.join(root, f), "r") as h:
+                            if f.startswith("ckpt") and h.attrs.get("complete") not in (b"yes", "yes"):
+                                bad.append(f)
+                    except Exception:
+                        bad.append(f)
+        rep.check(not bad, "D: every .h5 under its final name opens and is complete (bad: %s)" % bad)
+        copy = tempfile.mkdtemp(prefix="sandsph-full-copy-")
+        shutil.copytree(d, copy, dirs_exist_ok=True)
+        r2 = sandsph(["--restart", copy, "--max-steps", "20"] + COMMON[2:])
+        rep.check(r2.returncode == 0, "D: the newest checkpoint restarts on a disk with space")
+    finally:
+        subprocess.run(["umount", mnt])
+rep.finish()

@@ -1,0 +1,427 @@
+#!/usr/bin/python3
+"""Measurements of a sandsph run: surface slopes, toes, wedge size and
+thrusts per snapshot, or the basal friction of an infinite-slope run.
+
+    tools/analyze_run.py RUN_DIR [--mode auto|single|double|slope]
+        [--field rate|increment] [--lo 0.2] [--hi 0.8] [--threshold M]
+        [--phi-b DEG] [--quiet]
+
+Writes into RUN_DIR:
+
+  analysis.csv   one row per snapshot (columns below, docs/analysis.md)
+  thrusts.csv    the thrusts in the order they reached the surface
+                 (single and double modes)
+  summary.json   the scene's parameters, the critical taper predictions,
+                 the last row, the thrusts; for slope runs the mean
+                 basal friction
+
+Modes (auto: from config.ini): 'slope' when [domain] periodic_x is true
+(infinite slope, paper eqs. 10-12); 'double' (doubly vergent wedge:
+S-point, indenters) when more than one wall moves; else 'single'
+(accretionary wedge against the mobile wall). The mobile wall that pushes
+is the tallest moving box wall; its face at a snapshot is its initial
+face plus the shortening in the direction of its velocity.
+
+Columns, single/double: snapshot, time, shortening, stage, alpha, taper,
+alpha_p, alpha_r, taper_p, taper_r, toe_x, toe_fit_x, toe_r_x, crest_x,
+crest_y, height, length, wall_x, n_bands_forward, n_bands_backward (bands
+reaching the surface in that snapshot). Single: alpha/taper, toe_x = the
+wedge toe, length = from the toe to the wall end of the envelope.
+Double: alpha_p/alpha_r (prowedge/retrowedge), toe_x = prowedge toe,
+toe_r_x = retrowedge toe, length = toe to toe. alpha* are relative to
+the horizontal (gravity), taper* to the base; lengths in m, angles in deg.
+
+Columns, slope: snapshot, time, stage, phi_b, N, T, n_base, vx_mean.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import critical_taper as ct  # noqa: E402
+import sandsph_analysis as sa  # noqa: E402
+import sandsph_read as sr  # noqa: E402
+
+NAN = float("nan")
+WEDGE_COLUMNS = ("snapshot", "time", "shortening", "stage", "alpha", "taper", "alpha_p",
+                 "alpha_r", "taper_p", "taper_r", "toe_x", "toe_fit_x", "toe_r_x", "crest_x",
+                 "crest_y", "height", "length", "wall_x", "n_bands_forward", "n_bands_backward")
+SLOPE_COLUMNS = ("snapshot", "time", "stage", "phi_b", "N", "T", "n_base", "vx_mean")
+THRUST_COLUMNS = ("id", "vergence", "order", "shortening", "dip_top", "dip", "dip_top_horizontal",
+                  "x_top", "y_top", "x_bottom", "y_bottom", "length", "n", "n_seen",
+                  "last_shortening")
+TRUE = ("true", "yes", "on", "1")
+
+
+def _num(text, default=NAN):
+    try:
+        return float(str(text).split()[0])
+    except (ValueError, IndexError, TypeError):
+        return default
+
+
+def _nums(text):
+    try:
+        return [float(v) for v in str(text).replace(",", " ").split()]
+    except ValueError:
+        return []
+
+
+def load_config(run_dir, first_snapshot=None):
+    path = os.path.join(run_dir, "config.ini")
+    if os.path.exists(path):
+        with open(path) as fh:
+            return sr.parse_config(fh.read())
+    if first_snapshot is not None:
+        return first_snapshot["config"]
+    return {}
+
+
+def scene_info(cfg):
+    """What the analysis needs from the resolved configuration."""
+    info = {}
+    info["name"] = cfg.get("run", {}).get("name", "run")
+    info["spacing"] = _num(cfg.get("particles", {}).get("spacing"))
+    info["tilt"] = _num(cfg.get("gravity", {}).get("tilt", 0), 0.0)
+    info["periodic"] = str(cfg.get("domain", {}).get("periodic_x", "false")).strip().lower() in TRUE
+    mats = [s.split(".", 1)[1] for s in cfg if s.startswith("material.")]
+    info["materials"] = mats
+    info["friction"] = {m: _num(cfg["material." + m].get("friction", 32), 32.0) for m in mats}
+    info["dilation"] = {m: _num(cfg["material." + m].get("dilation", 0), 0.0) for m in mats}
+    info["cohesion"] = {m: _num(cfg["material." + m].get("cohesion", 10), 10.0) for m in mats}
+    walls = []
+    for s in cfg:
+        if not s.startswith("wall."):
+            continue
+        w = cfg[s]
+        vel = _nums(w.get("velocity", "0 0")) or [0.0, 0.0]
+        walls.append(dict(name=s.split(".", 1)[1], shape=w.get("shape", "box").strip(),
+                          box=_nums(w.get("box", "")), segment=_nums(w.get("segment", "")),
+                          velocity=vel, mobile=any(abs(v) > 0 for v in vel)))
+    info["walls"] = walls
+    mobile = [w for w in walls if w["mobile"]]
+    info["n_mobile"] = len(mobile)
+    boxes = [w for w in mobile if w["shape"] == "box" and len(w["box"]) == 4]
+    pusher = max(boxes, key=lambda w: w["box"][3] - w["box"][2]) if boxes else None
+    info["pusher"] = pusher["name"] if pusher else None
+    if pusher:
+        vx = pusher["velocity"][0]
+        info["push_direction"] = -1 if vx < 0 else 1
+        info["wall_x0"] = pusher["box"][0] if vx < 0 else pusher["box"][1]
+        speed = math.hypot(*pusher["velocity"][:2])
+        info["wall_dir_x"] = vx / speed if speed > 0 else 0.0
+    else:
+        info["push_direction"] = -1
+        info["wall_x0"] = None
+        info["wall_dir_x"] = 0.0
+    return info
+
+
+def choose_mode(info, mode):
+    if mode != "auto":
+        return mode
+    if info["periodic"]:
+        return "slope"
+    return "double" if info["n_mobile"] > 1 else "single"
+
+
+def main_material(snap, info):
+    """(index, name) of the material with most soil particles."""
+    soil = snap["kind"] == 0
+    mat = snap["material"][soil]
+    if len(mat) == 0 or not info["materials"]:
+        return 0, (info["materials"][0] if info["materials"] else "sand")
+    vals, cnt = np.unique(mat, return_counts=True)
+    i = int(vals[np.argmax(cnt)])
+    name = info["materials"][i] if 0 <= i < len(info["materials"]) else info["materials"][0]
+    return i, name
+
+
+def assumed_phi_b(info, phi):
+    """The basal friction expected for the scene: the friction of a
+    [material.weak_base] when there is one, else 0.79 phi (paper eq. 13)."""
+    if "weak_base" in info["friction"]:
+        return info["friction"]["weak_base"], "material.weak_base friction"
+    return 0.79 * phi, "0.79 phi (paper eq. 13)"
+
+
+def _fmt(v):
+    if isinstance(v, (bool, np.bool_)):
+        return "1" if v else "0"
+    if isinstance(v, (int, np.integer)):
+        return str(int(v))
+    if isinstance(v, float) or isinstance(v, np.floating):
+        return "nan" if not np.isfinite(v) else "%.8g" % v
+    return str(v)
+
+
+def write_csv(path, columns, rows):
+    with open(path, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(columns)
+        for r in rows:
+            w.writerow([_fmt(r.get(c, NAN)) for c in columns])
+
+
+def read_csv(path):
+    """analysis.csv / thrusts.csv as a list of dicts (numbers as float)."""
+    with open(path, newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    out = []
+    for r in rows:
+        d = {}
+        for k, v in r.items():
+            try:
+                d[k] = float(v)
+            except (TypeError, ValueError):
+                d[k] = v
+        out.append(d)
+    return out
+
+
+def _clean(o):
+    """json-safe (nan -> None, numpy -> python)."""
+    if isinstance(o, dict):
+        return {k: _clean(v) for k, v in o.items()}
+    if isinstance(o, (list, tuple)):
+        return [_clean(v) for v in o]
+    if isinstance(o, (np.bool_, bool)):
+        return bool(o)
+    if isinstance(o, (np.integer,)):
+        return int(o)
+    if isinstance(o, (float, np.floating)):
+        return float(o) if np.isfinite(o) else None
+    return o
+
+
+def analyze(run_dir, mode="auto", field="rate", lo=0.2, hi=0.8, threshold=None, phi_b=None,
+            quiet=False, band_options=None):
+    """Analyses a run directory; writes analysis.csv, thrusts.csv (wedge
+    modes) and summary.json; returns the summary dict."""
+    snaps = sr.list_snapshots(run_dir)
+    if not snaps:
+        raise ValueError("%s: no snapshots" % run_dir)
+    snaps = sorted(snaps, key=lambda s: (s.time, s.path))
+    first = sr.load_snapshot(snaps[0].path)
+    cfg = load_config(run_dir, first)
+    info = scene_info(cfg)
+    d = info["spacing"]
+    if not np.isfinite(d) or d <= 0:
+        d = 0.0025
+    mode = choose_mode(info, mode)
+    soil0 = first["kind"] == 0
+    p0 = first["position"][soil0]
+    base_top = float(p0[:, 1].min() - 0.5 * d) if len(p0) else 0.0
+    xs0, ts0 = sa.envelope(p0[:, 0], p0[:, 1], d)
+    y_ref = float(np.median(ts0)) if len(ts0) else NAN
+    mi, mname = main_material(first, info)
+    phi = info["friction"].get(mname, 32.0)
+    psi = info["dilation"].get(mname, 0.0)
+    coh = info["cohesion"].get(mname, 10.0)
+    pb, pb_rule = (phi_b, "--phi-b") if phi_b is not None else assumed_phi_b(info, phi)
+    summary = dict(run_dir=os.path.abspath(run_dir), name=info["name"], mode=mode, spacing=d,
+                   tilt=info["tilt"], beta=info["tilt"], base_top=base_top, y_ref=y_ref,
+                   material=mname, phi=phi, psi=psi, cohesion=coh, n_snapshots=len(snaps),
+                   field=field if mode != "slope" else None)
+    rows = []
+    if mode == "slope":
+        prev_t, prev_v, slide = None, None, 0.0
+        for k, sn in enumerate(snaps):
+            s = first if k == 0 else sr.load_snapshot(sn.path)
+            soil = s["kind"] == 0
+            pos = s["position"][soil]
+            fb, N, T, nb = sa.basal_friction(pos[:, 1], s["stress"][soil], d, base_top)
+            vx = float(s["velocity"][soil, 0].mean()) if soil.any() else NAN
+            t = float(s["attrs"].get("time", NAN))
+            stage = int(s["attrs"].get("stage", 1))
+            if stage == 1 and prev_t is not None and np.isfinite(vx):
+                slide += 0.5 * (vx + prev_v) * (t - prev_t)
+            if stage == 1:
+                prev_t, prev_v = t, vx
+            rows.append(dict(snapshot=os.path.basename(sn.path), time=t, stage=stage, phi_b=fb,
+                             N=N, T=T, n_base=nb, vx_mean=vx))
+        write_csv(os.path.join(run_dir, "analysis.csv"), SLOPE_COLUMNS, rows)
+        push = [r for r in rows if r["stage"] == 1 and np.isfinite(r["N"])]
+        if push:
+            t_end = push[-1]["time"]
+            use = [r for r in push if r["time"] >= 0.25 * t_end] or push
+        else:
+            use = [r for r in rows if np.isfinite(r["N"])]
+        Ns = np.array([r["N"] for r in use]) if use else np.zeros(0)
+        Ts = np.array([r["T"] for r in use]) if use else np.zeros(0)
+        angles = np.array([r["phi_b"] for r in use if np.isfinite(r["phi_b"])])
+        nbar, tbar = (float(Ns.mean()), float(Ts.mean())) if len(Ns) else (NAN, NAN)
+        phib = float(np.degrees(np.arctan2(abs(tbar), nbar))) if nbar > 0 else NAN
+        summary.update(alpha=info["tilt"], phi_b=phib, N_mean=nbar, T_mean=tbar,
+                       phi_b_mean=float(angles.mean()) if len(angles) else NAN,
+                       phi_b_std=float(angles.std()) if len(angles) else NAN, n_used=len(Ns),
+                       n_detached=int((Ns <= 0).sum()), slide=slide, sliding=bool(abs(slide) > d),
+                       note="phi_b = atan(|mean T| / mean N), T and N from the mean stress of the "
+                            "soil within 2 spacings of the base, averaged over the push snapshots "
+                            "after the first quarter of the push time (phi_b_mean, phi_b_std: the "
+                            "per-snapshot angles where N > 0; n_detached: snapshots with N <= 0, "
+                            "the base rows lifted off); a layer that does not slide (slide < 1 "
+                            "spacing) only shows phi_b >= alpha (static equilibrium gives "
+                            "T/N = tan alpha)")
+        _write_summary(run_dir, summary)
+        if not quiet:
+            print("%s: slope alpha = %g, phi = %g: phi_b = %.2f deg (per snapshot %.2f +- %.2f, "
+                  "%d snapshots, %d detached), slide %.3g m%s"
+                  % (run_dir, info["tilt"], phi, summary["phi_b"], summary["phi_b_mean"],
+                     summary["phi_b_std"], len(Ns), summary["n_detached"], slide,
+                     "" if summary["sliding"] else " (static: lower bound)"))
+        return summary
+
+    try:
+        amin, amax = ct.critical_taper(phi, min(pb, phi), info["tilt"])
+    except ValueError:
+        amin = amax = NAN
+    psib = ct.psi_b(phi, min(pb, phi))
+    summary.update(phi_b=pb, phi_b_rule=pb_rule, push_direction=info["push_direction"],
+                   wall_x0=info["wall_x0"], pusher=info["pusher"],
+                   critical_taper=dict(alpha_min=amin, alpha_max=amax, psi_b=psib,
+                                       angle_of_repose=phi),
+                   thrust_predictions=ct.thrust_dips(phi, psi, psib),
+                   thrust_angles=ct.thrust_angles(phi, psi))
+    tracker = sa.ThrustTracker(d)
+    prev_eps = None
+    bopt = dict(band_options or {})
+    for k, sn in enumerate(snaps):
+        s = first if k == 0 else sr.load_snapshot(sn.path)
+        soil = s["kind"] == 0
+        pos = s["position"][soil]
+        x, y = pos[:, 0], pos[:, 1]
+        sh = float(s["attrs"].get("shortening", 0.0))
+        t = float(s["attrs"].get("time", NAN))
+        stage = int(s["attrs"].get("stage", 1))
+        if info["wall_x0"] is not None:
+            wall_x = info["wall_x0"] + info["wall_dir_x"] * sh
+        else:
+            wall_x = float(x.max() + d) if len(x) else NAN
+        row = dict(snapshot=os.path.basename(sn.path), time=t, shortening=sh, stage=stage,
+                   wall_x=wall_x)
+        if mode == "single":
+            r = sa.single_wedge(x, y, d, y_ref, wall_x, tilt=info["tilt"], lo=lo, hi=hi,
+                                threshold=threshold)
+            row.update(alpha=r["alpha"], taper=r["taper"], toe_x=r["toe_x"],
+                       toe_fit_x=r["toe_fit_x"], crest_x=r["crest_x"], crest_y=r["crest_y"],
+                       height=r["height"], length=r["length"])
+        else:
+            xmin, xmax = (None, wall_x) if info["push_direction"] < 0 else (wall_x, None)
+            r = sa.doubly_vergent(x, y, d, y_ref, x_min=xmin, x_max=xmax, tilt=info["tilt"],
+                                  lo=lo, hi=hi, threshold=threshold,
+                                  push_direction=info["push_direction"])
+            row.update(alpha_p=r["alpha_p"], alpha_r=r["alpha_r"], taper_p=r["taper_p"],
+                       taper_r=r["taper_r"], toe_x=r["toe_p_x"], toe_fit_x=r["toe_p_fit_x"],
+                       toe_r_x=r["toe_r_x"], crest_x=r["crest_x"], crest_y=r["crest_y"],
+                       height=r["height"], length=r["length"])
+        # thrusts
+        inside = (x < wall_x) if info["push_direction"] < 0 else (x > wall_x)
+        eps = dict(zip(s["gid"][soil].tolist(), s["plastic_strain"][soil].tolist()))
+        if field == "increment" and prev_eps is not None:
+            act = np.array([e - prev_eps.get(g, e) for g, e in
+                            zip(s["gid"][soil].tolist(), s["plastic_strain"][soil].tolist())])
+        else:
+            act = np.asarray(s["plastic_rate"][soil], float)
+        prev_eps = eps
+        nf = nbk = 0
+        # no thrust can form before the wall has moved half a spacing (the
+        # first steps of the ramp carry elastic transients only)
+        if stage == 1 and sh >= 0.5 * d and inside.sum() > 10:
+            surf = sa.envelope(x[inside], y[inside], d)
+            bands = sa.detect_bands(x[inside], y[inside], act[inside], d, surface=surf, **bopt)
+            for b in bands:
+                if b["reaches_surface"]:
+                    nf += b["vergence"] == "forward"
+                    nbk += b["vergence"] == "backward"
+            tracker.update(sh, bands)
+        row.update(n_bands_forward=nf, n_bands_backward=nbk)
+        rows.append(row)
+    write_csv(os.path.join(run_dir, "analysis.csv"), WEDGE_COLUMNS, rows)
+    thrusts = []
+    for verg in ("forward", "backward"):
+        for i, th in enumerate(tracker.ordered(verg)):
+            t = dict(th)
+            t["order"] = i + 1
+            # dip from the horizontal: a forward thrust dips towards the
+            # backstop, i.e. with the base when tilt > 0 and the backstop at +x
+            sgn = 1.0 if (verg == "forward") == (info["push_direction"] < 0) else -1.0
+            t["dip_top_horizontal"] = th["dip_top"] + sgn * info["tilt"]
+            thrusts.append(t)
+    write_csv(os.path.join(run_dir, "thrusts.csv"), THRUST_COLUMNS, thrusts)
+    summary["final"] = rows[-1] if rows else {}
+    summary["thrusts"] = [{c: t.get(c) for c in THRUST_COLUMNS} for t in thrusts]
+    _write_summary(run_dir, summary)
+    if not quiet:
+        last = rows[-1]
+        if mode == "single":
+            print("%s: %d snapshots, last (shortening %.4g m): alpha = %.2f deg, toe x = %.4g m, "
+                  "height %.4g m; critical taper %.2f / %.2f (phi_b %.3g); %d forward, %d backward "
+                  "thrusts" % (run_dir, len(rows), last["shortening"], last["alpha"],
+                               last["toe_x"], last["height"], amin, amax, pb,
+                               len(tracker.ordered("forward")), len(tracker.ordered("backward"))))
+        else:
+            print("%s: %d snapshots, last (shortening %.4g m): alpha_p = %.2f, alpha_r = %.2f deg, "
+                  "height %.4g m; %d forward, %d backward thrusts"
+                  % (run_dir, len(rows), last["shortening"], last["alpha_p"], last["alpha_r"],
+                     last["height"], len(tracker.ordered("forward")),
+                     len(tracker.ordered("backward"))))
+    return summary
+
+
+def _write_summary(run_dir, summary):
+    with open(os.path.join(run_dir, "summary.json"), "w") as fh:
+        json.dump(_clean(summary), fh, indent=1, sort_keys=True)
+        fh.write("\n")
+
+
+def load_results(run_dir, analyze_missing=True):
+    """(summary dict, analysis rows, thrust rows) of a run; runs the
+    analysis first when summary.json or analysis.csv is missing."""
+    sp = os.path.join(run_dir, "summary.json")
+    ap = os.path.join(run_dir, "analysis.csv")
+    if analyze_missing and not (os.path.exists(sp) and os.path.exists(ap)):
+        analyze(run_dir, quiet=True)
+    with open(sp) as fh:
+        summary = json.load(fh)
+    rows = read_csv(ap)
+    tp = os.path.join(run_dir, "thrusts.csv")
+    thrusts = read_csv(tp) if os.path.exists(tp) else []
+    return summary, rows, thrusts
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("run_dir")
+    ap.add_argument("--mode", choices=("auto", "single", "double", "slope"), default="auto")
+    ap.add_argument("--field", choices=("rate", "increment"), default="rate",
+                    help="thrust activity: plastic_rate of the snapshot (default) or the "
+                         "increment of plastic_strain since the previous snapshot")
+    ap.add_argument("--lo", type=float, default=0.2, help="fit window start (fraction of the flank)")
+    ap.add_argument("--hi", type=float, default=0.8, help="fit window end (fraction of the flank)")
+    ap.add_argument("--threshold", type=float, default=None,
+                    help="toe threshold above the initial layer top (m; default 2 spacings)")
+    ap.add_argument("--phi-b", type=float, default=None,
+                    help="basal friction for the critical taper (default: weak_base friction "
+                         "or 0.79 phi)")
+    ap.add_argument("--quiet", action="store_true")
+    args = ap.parse_args(argv)
+    if not os.path.isdir(args.run_dir):
+        print("analyze_run.py: %s: not a directory" % args.run_dir, file=sys.stderr)
+        return 2
+    try:
+        analyze(args.run_dir, args.mode, args.field, args.lo, args.hi, args.threshold,
+                args.phi_b, args.quiet)
+    except ValueError as e:
+        print("analyze_run.py: %s" % e, file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

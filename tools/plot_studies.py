@@ -1,0 +1,300 @@
+#!/usr/bin/python3
+"""Figures of parameter studies over several sandsph runs (paper Figs. 1,
+7-9, 12, 13, 15). Each takes run directories; a run without summary.json /
+analysis.csv is analysed first (tools/analyze_run.py). Needs no display.
+
+    tools/plot_studies.py slope RUN_DIR... [--phi-b 25.3 ...] [--phi 32]
+        slope vs shortening (alpha for single wedges, alpha_p and alpha_r
+        for doubly vergent ones) with the critical taper alpha_min/alpha_max
+        and the angle of repose (Figs. 7, 12, 15)
+    tools/plot_studies.py thrusts RUN_DIR...
+        thrust dips (near the surface, from the base) in the order the
+        thrusts reach the surface, forward and backward, with the Roscoe,
+        Arthur and Coulomb dips for sigma_1 parallel to the base and
+        inclined by Psi_b; and the shortening at which each reached the
+        surface (Figs. 8, 13)
+    tools/plot_studies.py calibration RUN_DIR... [--include-static]
+        basal friction phi_b vs internal friction phi of infinite-slope
+        runs, per slope angle, with least-squares lines through the origin
+        (Fig. 1)
+    tools/plot_studies.py taper RUN_DIR... [--phi-b 25.3 10] [--shortening M]
+        taper alpha + beta vs basal dip beta, with both critical taper
+        curves for each phi_b (Fig. 9)
+
+Common options: --out FILE.png (default: study_<kind>.png in the current
+directory), --labels A,B,... (legend names; default the run names),
+--dpi N. The output path is printed; calibration and taper also print
+their numbers.
+"""
+import argparse
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402,F401
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import analyze_run as ar  # noqa: E402
+import critical_taper as ct  # noqa: E402
+
+COLOURS = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+
+
+def _val(v):
+    return float("nan") if v is None else float(v)
+
+
+def _col(rows, name):
+    return np.array([_val(r.get(name)) if not isinstance(r.get(name), str) else np.nan
+                     for r in rows], dtype=float)
+
+
+def load(run_dirs):
+    out = []
+    for d in run_dirs:
+        s, rows, th = ar.load_results(d)
+        out.append((d, s, rows, th))
+    return out
+
+
+def labels_for(runs, labels):
+    if labels:
+        names = [x.strip() for x in labels.split(",")]
+        if len(names) != len(runs):
+            raise SystemExit("plot_studies.py: --labels needs %d names" % len(runs))
+        return names
+    return [s.get("name") or os.path.basename(os.path.abspath(d)) for d, s, _, _ in runs]
+
+
+def _save(fig, path, dpi):
+    fig.tight_layout()
+    fig.savefig(path, dpi=dpi)
+    plt.close(fig)
+    print(path)
+    return path
+
+
+def plot_slope(runs, labels, out, dpi, phi_bs=None, phi=None):
+    """Slope vs shortening (Figs. 7, 12, 15)."""
+    fig, ax = plt.subplots(figsize=(8, 5))
+    betas, phis, pbs = set(), set(), set()
+    for i, ((d, s, rows, _), lab) in enumerate(zip(runs, labels)):
+        c = COLOURS[i % len(COLOURS)]
+        push = [r for r in rows if r.get("stage", 1) == 1] or rows
+        x = 100 * _col(push, "shortening")
+        if s.get("mode") == "double":
+            ax.plot(x, _col(push, "alpha_p"), "-o", ms=3, color=c, label=lab + r" $\alpha_p$")
+            ax.plot(x, _col(push, "alpha_r"), "--s", ms=3, color=c, label=lab + r" $\alpha_r$")
+        else:
+            ax.plot(x, _col(push, "alpha"), "-o", ms=3, color=c, label=lab + r" $\alpha$")
+        betas.add(round(_val(s.get("tilt", 0.0)), 6))
+        phis.add(_val(s.get("phi", 32.0)))
+        pbs.add(round(_val(s.get("phi_b", 25.3)), 6))
+    ph = phi if phi is not None else sorted(phis)[0]
+    for k, pb in enumerate(sorted(phi_bs if phi_bs else pbs)):
+        for b in sorted(betas):
+            try:
+                amin, amax = ct.critical_taper(ph, min(pb, ph), b)
+            except ValueError:
+                continue
+            tag = r"$\phi_b$ = %g" % pb + (r", $\beta$ = %g" % b if len(betas) > 1 else "")
+            ls = (0, (5, 2 + 2 * k))
+            ax.axhline(amin, color="k", ls=ls, lw=1, label=r"$\alpha_{min}$ %.2f (%s)" % (amin, tag))
+            ax.axhline(amax, color="0.45", ls=ls, lw=1, label=r"$\alpha_{max}$ %.2f (%s)" % (amax, tag))
+    ax.axhline(ph, color="tab:red", ls=":", lw=1.2, label="angle of repose %g" % ph)
+    ax.set_xlabel("shortening (cm)")
+    ax.set_ylabel("topographic slope (deg)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7, ncol=2)
+    return _save(fig, out, dpi)
+
+
+def plot_thrusts(runs, labels, out, dpi):
+    """Thrust dips and shortening per thrust (Figs. 8, 13)."""
+    fig, axes = plt.subplots(1, 3, figsize=(14, 4.5))
+    s0 = runs[0][1]
+    phi, psi = _val(s0.get("phi", 32.0)), _val(s0.get("psi", 0.0))
+    psib = _val((s0.get("critical_taper") or {}).get("psi_b", ct.psi_b(phi, 0.79 * phi)))
+    th = ct.thrust_angles(phi, psi)
+    styles = {"roscoe": "-", "arthur": "--", "coulomb": ":"}
+    for ax, verg, sgn in ((axes[0], "forward", -1), (axes[1], "backward", +1)):
+        nmax = 1
+        for i, ((d, s, rows, thr), lab) in enumerate(zip(runs, labels)):
+            t = [r for r in thr if r.get("vergence") == verg]
+            if not t:
+                continue
+            order = np.array([r["order"] for r in t])
+            ax.plot(order, [r["dip_top"] for r in t], "o-", color=COLOURS[i % len(COLOURS)],
+                    label=lab)
+            nmax = max(nmax, int(order.max()))
+        for k, v in th.items():
+            ax.axhline(v, color="k", ls=styles[k], lw=1,
+                       label=r"%s %.1f ($\sigma_1$ // base)" % (k.capitalize(), v))
+            ax.axhline(v + sgn * psib, color="tab:blue", ls=styles[k], lw=1,
+                       label=r"%s %.1f (%s$\Psi_b$)" % (k.capitalize(), v + sgn * psib,
+                                                        "-" if sgn < 0 else "+"))
+        ax.xaxis.set_major_locator(matplotlib.ticker.MaxNLocator(integer=True))
+        ax.set_xlabel("%s thrust, in order of reaching the surface" % verg)
+        ax.set_ylabel("dip near the surface, from the base (deg)")
+        ax.set_xlim(0.5, nmax + 0.5)
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=6)
+    ax = axes[2]
+    for i, ((d, s, rows, thr), lab) in enumerate(zip(runs, labels)):
+        for verg, mk in (("forward", "o-"), ("backward", "s--")):
+            t = [r for r in thr if r.get("vergence") == verg]
+            if t:
+                ax.plot([r["order"] for r in t], [100 * r["shortening"] for r in t], mk,
+                        color=COLOURS[i % len(COLOURS)], label="%s %s" % (lab, verg))
+    ax.xaxis.set_major_locator(matplotlib.ticker.MaxNLocator(integer=True))
+    ax.set_xlabel("thrust (order)")
+    ax.set_ylabel("shortening when it reached the surface (cm)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7)
+    return _save(fig, out, dpi)
+
+
+def calibration_fit(runs, include_static=False):
+    """{alpha: (k, phis, phibs, static flags)} and the overall k of
+    phi_b = k phi through the origin (least squares: k = sum(phi phi_b) /
+    sum(phi^2)) over the runs that slide (all with include_static)."""
+    groups = {}
+    for d, s, rows, _ in runs:
+        a = round(_val(s.get("alpha", s.get("tilt"))), 6)
+        g = groups.setdefault(a, ([], [], []))
+        g[0].append(_val(s.get("phi")))
+        g[1].append(_val(s.get("phi_b")))
+        g[2].append(not s.get("sliding", True))
+    res, allp, allb = {}, [], []
+    for a, (p, b, st) in sorted(groups.items()):
+        p, b, st = np.array(p), np.array(b), np.array(st, bool)
+        use = np.isfinite(p) & np.isfinite(b) & (include_static | ~st)
+        k = float((p[use] * b[use]).sum() / (p[use] ** 2).sum()) if use.any() else float("nan")
+        res[a] = (k, p, b, st)
+        allp.extend(p[use])
+        allb.extend(b[use])
+    allp, allb = np.array(allp), np.array(allb)
+    kall = float((allp * allb).sum() / (allp ** 2).sum()) if len(allp) else float("nan")
+    return res, kall
+
+
+def plot_calibration(runs, labels, out, dpi, include_static=False):
+    """phi_b vs phi through the origin (Fig. 1)."""
+    res, kall = calibration_fit(runs, include_static)
+    fig, ax = plt.subplots(figsize=(6, 5))
+    pmax = 1.0
+    for i, (a, (k, p, b, st)) in enumerate(res.items()):
+        c = COLOURS[i % len(COLOURS)]
+        ax.plot(p[~st], b[~st], "o", color=c, label=r"$\alpha$ = %g" % a)
+        if st.any():
+            ax.plot(p[st], b[st], "o", mfc="none", color=c,
+                    label=r"$\alpha$ = %g, no sliding (lower bound)" % a)
+        if np.isfinite(p).any():
+            pmax = max(pmax, float(np.nanmax(p)))
+        if np.isfinite(k):
+            xx = np.array([0, pmax * 1.1])
+            ax.plot(xx, k * xx, "-", color=c, lw=1, label=r"$\phi_b$ = %.3f $\phi$ ($\alpha$ = %g)" % (k, a))
+        print("calibration: alpha = %g: phi_b = %.4f phi (%d runs)" % (a, k, len(p)))
+    if np.isfinite(kall):
+        xx = np.array([0, pmax * 1.1])
+        ax.plot(xx, kall * xx, "k--", lw=1, label=r"all: $\phi_b$ = %.3f $\phi$" % kall)
+        ax.plot(xx, 0.79 * xx, ":", color="0.5", lw=1, label=r"paper: $\phi_b$ = 0.79 $\phi$")
+    print("calibration: all: phi_b = %.4f phi" % kall)
+    ax.set_xlim(0, pmax * 1.1)
+    ax.set_ylim(0, pmax * 1.1)
+    ax.set_xlabel(r"internal friction angle $\phi$ (deg)")
+    ax.set_ylabel(r"basal friction angle $\phi_b$ (deg)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7)
+    return _save(fig, out, dpi), kall
+
+
+def taper_points(runs, shortening=None):
+    """[(beta, taper, phi_b, phi, label)] from each run's row nearest to
+    `shortening` (default: the last row)."""
+    pts = []
+    for d, s, rows, _ in runs:
+        push = [r for r in rows if r.get("stage", 1) == 1] or rows
+        if not push:
+            continue
+        if shortening is None:
+            r = push[-1]
+        else:
+            r = min(push, key=lambda q: abs(_val(q.get("shortening")) - shortening))
+        tap = _val(r.get("taper")) if s.get("mode") != "double" else _val(r.get("taper_p"))
+        pts.append((_val(s.get("tilt", 0.0)), tap, _val(s.get("phi_b")), _val(s.get("phi", 32.0)),
+                    s.get("name")))
+    return pts
+
+
+def plot_taper(runs, labels, out, dpi, phi_bs=None, shortening=None):
+    """Taper alpha + beta vs beta with both critical taper curves (Fig. 9)."""
+    pts = taper_points(runs, shortening)
+    fig, ax = plt.subplots(figsize=(7, 5))
+    groups = {}
+    for (b, tap, pb, ph, name), lab in zip(pts, labels):
+        groups.setdefault(round(pb, 3), []).append((b, tap, ph))
+        print("taper: %s: beta = %g, taper = %.2f deg (phi_b %.3g)" % (lab, b, tap, pb))
+    pbs = sorted(phi_bs) if phi_bs else sorted(groups)
+    phi = pts[0][3] if pts else 32.0
+    bb = np.linspace(-10, 30, 161)
+    for i, pb in enumerate(pbs):
+        c = COLOURS[i % len(COLOURS)]
+        amin, amax = ct.taper_curves(phi, min(pb, phi), bb)
+        ax.plot(bb, amin + bb, "-", color=c, lw=1, label=r"minimum critical taper, $\phi_b$ = %g" % pb)
+        ax.plot(bb, amax + bb, "--", color=c, lw=1, label=r"maximum critical taper, $\phi_b$ = %g" % pb)
+        g = groups.get(round(pb, 3), [])
+        if g:
+            g = sorted(g)
+            ax.plot([q[0] for q in g], [q[1] for q in g], "o", color=c, ms=6,
+                    label=r"measured, $\phi_b$ = %g" % pb)
+    for pb, g in groups.items():
+        if pb not in [round(p, 3) for p in pbs]:
+            ax.plot([q[0] for q in g], [q[1] for q in g], "x", color="k",
+                    label=r"measured, $\phi_b$ = %g" % pb)
+    ax.set_xlabel(r"basal dip $\beta$ (deg)")
+    ax.set_ylabel(r"taper $\alpha + \beta$ (deg)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7)
+    return _save(fig, out, dpi)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("kind", choices=("slope", "thrusts", "calibration", "taper"))
+    ap.add_argument("run_dirs", nargs="+")
+    ap.add_argument("--out", help="PNG path (default study_<kind>.png)")
+    ap.add_argument("--labels", help="comma-separated legend names, one per run")
+    ap.add_argument("--phi-b", type=float, nargs="+", help="basal friction(s) for the critical taper "
+                    "lines (default: each run's summary.json phi_b)")
+    ap.add_argument("--phi", type=float, help="internal friction (default: the runs')")
+    ap.add_argument("--shortening", type=float, help="taper: use the row nearest this "
+                    "shortening (m; default the last)")
+    ap.add_argument("--include-static", action="store_true",
+                    help="calibration: fit also the runs whose layer did not slide")
+    ap.add_argument("--dpi", type=int, default=150)
+    args = ap.parse_args(argv)
+    for d in args.run_dirs:
+        if not os.path.isdir(d):
+            print("plot_studies.py: %s: not a directory" % d, file=sys.stderr)
+            return 2
+    runs = load(args.run_dirs)
+    labels = labels_for(runs, args.labels)
+    out = args.out or "study_%s.png" % args.kind
+    if args.kind == "slope":
+        plot_slope(runs, labels, out, args.dpi, args.phi_b, args.phi)
+    elif args.kind == "thrusts":
+        plot_thrusts(runs, labels, out, args.dpi)
+    elif args.kind == "calibration":
+        plot_calibration(runs, labels, out, args.dpi, args.include_static)
+    else:
+        plot_taper(runs, labels, out, args.dpi, args.phi_b, args.shortening)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -353,8 +353,6 @@ static const struct config_key wall_keys[] = {
     {.name = "ramp_time", DOUBLE, .unit = "s", .def = "0", GE(0),
      .offset = WAL(ramp_time),
      .doc = "the velocity ramps linearly from 0 over this time"},
-    {.name = "start_shortening", DOUBLE, .unit = "m", .def = "0", GE(0),
-     .offset = WAL(start_shortening), .doc = "informational; unused for now"},
     {.name = "slip", ENUM(slip_names), .unit = "", .def = "noslip",
      .offset = WAL(slip), .doc = "no-slip or free-slip boundary"},
 };

@@ -44,10 +44,8 @@ static void column_costs(struct sph_sim *s, double *cost) {
   free(local);
 }
 
-double decomposition_imbalance(struct sph_sim *s) {
-  int ncx = s->grid.ncx;
-  double *cost = sph_malloc(ncx * sizeof(double));
-  column_costs(s, cost);
+/* max/mean - 1 of the per-rank sums of a column cost. */
+static double imbalance_of(const struct sph_sim *s, const double *cost) {
   double total = 0.0, worst = 0.0;
   for (int r = 0; r < s->nranks; r++) {
     double sum = 0.0;
@@ -55,28 +53,27 @@ double decomposition_imbalance(struct sph_sim *s) {
     total += sum;
     if (sum > worst) worst = sum;
   }
-  free(cost);
   return total > 0 ? worst / (total / s->nranks) - 1.0 : 0.0;
 }
 
-/* Re-split when the imbalance passes the trigger; the next rebuild migrates
- * the particles. Returns through s->col_bounds; the grid follows. */
+double decomposition_imbalance(struct sph_sim *s) {
+  double *cost = sph_malloc(s->grid.ncx * sizeof(double));
+  column_costs(s, cost);
+  double imbalance = imbalance_of(s, cost);
+  free(cost);
+  return imbalance;
+}
+
+/* Re-split when the imbalance passes the trigger; the caller rebuilds
+ * (migrating the particles). Returns whether the split changed. */
 int decomposition_balance(struct sph_sim *s, double trigger) {
   if (s->nranks == 1) return 0;
   int ncx = s->grid.ncx;
   double *cost = sph_malloc(ncx * sizeof(double));
   column_costs(s, cost);
-  double total = 0.0, worst = 0.0;
-  for (int r = 0; r < s->nranks; r++) {
-    double sum = 0.0;
-    for (int c = s->col_bounds[r]; c < s->col_bounds[r + 1]; c++) sum += cost[c];
-    total += sum;
-    if (sum > worst) worst = sum;
-  }
-  double imbalance = total > 0 ? worst / (total / s->nranks) - 1.0 : 0.0;
-  s->imbalance = imbalance;
+  s->imbalance = imbalance_of(s, cost);
   int changed = 0;
-  if (imbalance > trigger) {
+  if (s->imbalance > trigger) {
     int *old = sph_malloc((s->nranks + 1) * sizeof(int));
     memcpy(old, s->col_bounds, (s->nranks + 1) * sizeof(int));
     decomposition_split(cost, ncx, s->nranks, s->col_bounds);
@@ -86,12 +83,4 @@ int decomposition_balance(struct sph_sim *s, double trigger) {
   }
   free(cost);
   return changed;
-}
-
-void decomposition_uniform(struct sph_sim *s) {
-  int ncx = s->grid.ncx;
-  double *cost = sph_malloc(ncx * sizeof(double));
-  for (int c = 0; c < ncx; c++) cost[c] = 1.0;
-  decomposition_split(cost, ncx, s->nranks, s->col_bounds);
-  free(cost);
 }

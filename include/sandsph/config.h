@@ -65,7 +65,6 @@ struct sph_wall_config {
   int layers;                  /* segment: number of particle layers (>= 3) */
   double velocity[2];          /* m/s, prescribed after the geostatic stage */
   double ramp_time;            /* s, velocity ramps linearly from 0 */
-  double start_shortening;     /* m: informational; unused now */
   int slip;                    /* enum sph_slip */
   int mobile;                  /* derived: velocity != 0 */
 };

@@ -8,7 +8,7 @@ enum sph_stage { sph_stage_geostatic = 0, sph_stage_push = 1 };
 struct sph_diagnostics {
   long step;
   int stage;            /* enum sph_stage */
-  double time;          /* s since the start of pushing (negative: geostatic) */
+  double time;          /* s since the start of pushing (0 in the geostatic stage) */
   double shortening;    /* m, displacement of the mobile wall(s) */
   double dt;            /* s */
   double kinetic;       /* J/m (plane strain, per unit thickness) */

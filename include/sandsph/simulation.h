@@ -127,7 +127,6 @@ void sph_rates_compute(struct sph_sim *s, size_t begin, size_t end);
 void artificial_stress_compute(struct sph_sim *s, size_t begin, size_t end);
 void integrate_advance(struct sph_sim *s, size_t begin, size_t end);
 double timestep_compute(const struct sph_sim *s);
-void decomposition_uniform(struct sph_sim *s);
 int decomposition_balance(struct sph_sim *s, double trigger);
 /* Re-bins, migrates and rebuilds ghosts. keep_reference = 1 bins by the
  * positions of the last rebuild (restart), else the current positions

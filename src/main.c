@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "sandsph/checkpoint.h"
@@ -177,6 +178,23 @@ int main(int argc, char **argv) {
     simulation_free(&sim);
     MPI_Finalize();
     return sph_exit_failed_run;
+  }
+  { /* provenance: rank 0's view, broadcast so every rank writes the same */
+    char prov[4096] = "";
+    if (sph_rank() == 0) {
+      char host[256] = "?";
+      gethostname(host, sizeof host - 1);
+      time_t now = time(NULL);
+      char when[64];
+      strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", gmtime(&now));
+      size_t u = snprintf(prov, sizeof prov, "sandsph %s; host %s; started %s; %d rank(s) x %d "
+                          "thread(s); command:", SANDSPH_GIT_VERSION, host, when, sph_nranks(),
+                          omp_get_max_threads());
+      for (int i = 0; i < argc && u < sizeof prov - 2; i++)
+        u += snprintf(prov + u, sizeof prov - u, " %s", argv[i]);
+    }
+    MPI_Bcast(prov, sizeof prov, MPI_CHAR, 0, MPI_COMM_WORLD);
+    output_set_provenance(out, prov);
   }
   if (restart) {
     if (checkpoint_read(&sim, ckpt, output_config_text(out)) ||

@@ -39,6 +39,8 @@ struct sph_output {
   size_t *idx;        /* indices of the owned particles */
   size_t idx_cap;
   void *buf;          /* packed values of one dataset */
+  int compress;       /* gzip level, 0 = none */
+  char *provenance;   /* command line, host, start time, ranks x threads */
   size_t buf_bytes;
 };
 
@@ -304,6 +306,7 @@ struct sph_output *output_open_mode(const char *dir, const struct sph_config *cf
   strcpy(o->dir, dir);
   o->config = text;
   o->series = series;
+  o->compress = cfg ? cfg->compress : 0;
   return o;
 }
 
@@ -316,6 +319,12 @@ int output_snapshot_count(const struct sph_output *o) { return o->nsnap; }
 const char *output_dir(const struct sph_output *o) { return o->dir; }
 
 const char *output_config_text(const struct sph_output *o) { return o->config; }
+
+void output_set_provenance(struct sph_output *o, const char *text) {
+  free(o->provenance);
+  o->provenance = sph_malloc(strlen(text) + 1);
+  strcpy(o->provenance, text);
+}
 
 /* Packs field k of the owned particles into o->buf (row major [n][ncomp]). */
 static void pack(struct sph_output *o, const struct sph_particles *p, int k,
@@ -459,9 +468,20 @@ void output_snapshot(struct sph_output *o, const struct sph_particles *p,
     int rank = f->ncomp == 1 ? 1 : 2;
     hsize_t dims[2] = {(hsize_t)ntot, (hsize_t)f->ncomp};
     hid_t fspace = hchk(H5Screate_simple(rank, dims, NULL), f->name, fn);
+    /* optional gzip (with shuffle) on chunks of 64k rows; HDF5 >= 1.10.2
+     * writes filtered datasets collectively */
+    hid_t zcpl = -1;
+    if (o->compress > 0 && ntot > 0) {
+      zcpl = HCHK(H5Pcopy(dcpl), fn);
+      hsize_t chunk[2] = {(hsize_t)(ntot < 65536 ? ntot : 65536), (hsize_t)f->ncomp};
+      HCHK(H5Pset_chunk(zcpl, rank, chunk), fn);
+      HCHK(H5Pset_shuffle(zcpl), fn);
+      HCHK(H5Pset_deflate(zcpl, (unsigned)o->compress), fn);
+    }
     hid_t dset = hchk(H5Dcreate2(file, f->name, ftype, fspace, H5P_DEFAULT,
-                                 dcpl, H5P_DEFAULT),
+                                 zcpl >= 0 ? zcpl : dcpl, H5P_DEFAULT),
                       f->name, fn);
+    if (zcpl >= 0) HCHK(H5Pclose(zcpl), fn);
     attr_string(dset, "unit", f->unit, fn);
     if (ntot > 0) {
       pack(o, p, k, nloc);
@@ -492,6 +512,7 @@ void output_snapshot(struct sph_output *o, const struct sph_particles *p,
   attr_i64(file, "n_particles", ntot, fn);
   attr_i32(file, "n_ranks", o->nranks, fn);
   attr_string(file, "config", o->config, fn);
+  attr_string(file, "provenance", o->provenance ? o->provenance : "", fn);
   attr_string(file, "version", SANDSPH_GIT_VERSION, fn);
   attr_string(file, "format", SNAPSHOT_FORMAT, fn);
   HCHK(H5Fclose(file), fn);
@@ -521,6 +542,7 @@ void output_close(struct sph_output *o) {
   free(o->idx);
   free(o->buf);
   free(o->config);
+  free(o->provenance);
   free(o->dir);
   free(o);
 }

@@ -27,6 +27,12 @@ static void walls_init(struct sph_sim *s) {
     rw->slip = wc->slip;
     rw->mobile = wc->velocity[0] != 0.0 || wc->velocity[1] != 0.0;
     if (wc->shape == sph_shape_box) {
+      const double dx = c->spacing;
+      rw->is_box = wc->box[1] - wc->box[0] > 2.5 * dx && wc->box[3] - wc->box[2] > 2.5 * dx;
+      rw->inner[0] = wc->box[0] + dx;
+      rw->inner[1] = wc->box[1] - dx;
+      rw->inner[2] = wc->box[2] + dx;
+      rw->inner[3] = wc->box[3] - dx;
       double bw = wc->box[1] - wc->box[0], bh = wc->box[3] - wc->box[2];
       if (bw >= bh) rw->normal[1] = cy > 0.5 * (wc->box[2] + wc->box[3]) ? 1.0 : -1.0;
       else rw->normal[0] = cx > 0.5 * (wc->box[0] + wc->box[1]) ? 1.0 : -1.0;
@@ -112,10 +118,22 @@ static void check_state(struct sph_sim *s) {
     const char *why = NULL;
     double sum = p->x[0][i] + p->x[1][i] + p->v[0][i] + p->v[1][i] + p->rho[i] +
                  p->sig[S_XX][i] + p->sig[S_YY][i] + p->sig[S_ZZ][i] + p->sig[S_XY][i];
+    char wall_msg[128];
     if (!isfinite(sum)) why = "a NaN or Inf in its position, velocity, density or stress";
     else if (p->x[1][i] < dom[2] || p->x[1][i] > dom[3] ||
              (!s->cfg.periodic_x && (p->x[0][i] < dom[0] || p->x[0][i] > dom[1])))
       why = "it left the domain";
+    else
+      for (int w = 0; w < s->nwalls && !why; w++) {
+        const struct sph_wall *rw = &s->walls[w];
+        if (!rw->is_box) continue;
+        double x = p->x[0][i] - rw->disp[0], y = p->x[1][i] - rw->disp[1];
+        if (x > rw->inner[0] && x < rw->inner[1] && y > rw->inner[2] && y < rw->inner[3]) {
+          snprintf(wall_msg, sizeof wall_msg, "it entered wall '%s' (more than one spacing deep)",
+                   s->cfg.walls[w].name);
+          why = wall_msg;
+        }
+      }
     if (why)
       sph_error("numerical blow-up at step %ld (t = %g s, dt = %g s): particle %lld at "
                 "(%g, %g) with velocity (%g, %g) m/s: %s. Reduce [time] cfl or check "
@@ -307,11 +325,13 @@ static void write_timings(struct sph_sim *s, struct sph_output *out, double wall
              "  \"compute_s_max\": %.6g,\n  \"compute_s_mean\": %.6g,\n"
              "  \"rebuild_s_max\": %.6g,\n  \"rebuilds\": %ld,\n  \"migrations\": %ld,\n"
              "  \"rebalances\": %ld,\n  \"imbalance\": %.6g,\n"
-             "  \"halo_bytes_per_step\": %.6g\n}\n",
+             "  \"halo_bytes_per_step\": %.6g,\n"
+             "  \"snapshots\": %ld,\n  \"snapshot_s\": %.6g,\n"
+             "  \"checkpoints\": %ld,\n  \"checkpoint_s\": %.6g\n}\n",
           s->nranks, omp_get_max_threads(), (long long)(s->n_soil_global + s->n_wall_global),
           s->step, wall, pps, tmax[0], tsum[0] / s->nranks, tmax[1], tsum[1] / s->nranks,
           tmax[2], s->rebuilds, migrated, s->rebalances, imb,
-          s->step > 0 ? bytes_sum / s->step : 0.0);
+          s->step > 0 ? bytes_sum / s->step : 0.0, s->n_snap, s->t_snap, s->n_ckpt, s->t_ckpt);
   fclose(f);
 }
 
@@ -389,6 +409,8 @@ void simulation_after_step(struct sph_sim *s, struct sph_output *out) {
               "the previous checkpoint in %s/checkpoints is intact", s->total_steps,
               output_dir(out));
   s->t_output += MPI_Wtime() - t0;
+  s->t_ckpt += MPI_Wtime() - t0;
+  s->n_ckpt++;
   s->wall_last_ckpt = MPI_Wtime();
 }
 
@@ -427,6 +449,8 @@ long simulation_run(struct sph_sim *s, struct sph_output *out, long max_steps) {
     push_start(s, out);
   }
   s->t_halo = s->t_compute = s->t_rebuild = s->t_output = 0.0; /* push stage only */
+  s->t_snap = s->t_ckpt = 0.0;
+  s->n_snap = s->n_ckpt = 0;
   s->halo.bytes_sent = 0.0;
   struct sph_progress pr;
   progress_start(&pr, s->quiet ? 0 : c->progress_interval,
@@ -469,6 +493,8 @@ long simulation_run(struct sph_sim *s, struct sph_output *out, long max_steps) {
         output_snapshot(out, &s->p, &d);
         s->snapshots_written++;
         s->t_output += MPI_Wtime() - t0;
+        s->t_snap += MPI_Wtime() - t0;
+        s->n_snap++;
         s->wall_last_snap = MPI_Wtime();
         wrote_last = 1;
       }

@@ -33,6 +33,8 @@ void walls_set_motion(struct sph_sim *s, double t, double *shortening) {
   double sh = 0.0;
   for (int w = 0; w < s->nwalls; w++) {
     wall_motion(&s->walls[w], s->stage == sph_stage_push ? t : 0.0, d[w], v[w], acc);
+    s->walls[w].disp[0] = d[w][0];
+    s->walls[w].disp[1] = d[w][1];
     if (s->walls[w].mobile) {
       double m = sqrt(d[w][0] * d[w][0] + d[w][1] * d[w][1]);
       if (m > sh) sh = m;

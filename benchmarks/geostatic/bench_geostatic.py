@@ -27,7 +27,8 @@ import tempfile
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-           OMP_NUM_THREADS="1", OMPI_MCA_rmaps_base_oversubscribe="1")
+           OMP_NUM_THREADS="1", OMPI_MCA_rmaps_base_oversubscribe="1",
+           OMPI_MCA_mpi_yield_when_idle="1", OMP_WAIT_POLICY="passive")
 
 DONE = re.compile(r"geostatic (\w+) done in ([0-9.eE+-]+) s wall: the push starts with rms "
                   r"residual acceleration ([0-9.eE+-]+) g, max ([0-9.eE+-]+) g")

@@ -42,6 +42,8 @@ int output_resume(struct sph_output *o, int nsnap, long step);
 /* Number of snapshots written so far. */
 int output_snapshot_count(const struct sph_output *o);
 const char *output_dir(const struct sph_output *o);
+/* Provenance text stored in every snapshot (same on every rank). */
+void output_set_provenance(struct sph_output *o, const char *text);
 /* The resolved config text stored in every file. */
 const char *output_config_text(const struct sph_output *o);
 

@@ -21,6 +21,9 @@ struct sph_wall {
   double normal[2];     /* unit normal pointing into the soil (free slip) */
   int slip;
   int mobile;
+  double disp[2];       /* current displacement (set by walls_set_motion) */
+  int is_box;
+  double inner[4];      /* box shrunk by one spacing: soil inside it has entered the wall */
 };
 
 /* Per-material constants used in the loops. */
@@ -95,6 +98,8 @@ struct sph_sim {
 
   /* timings (s) */
   double t_halo, t_rebuild, t_compute, t_output;
+  double t_snap, t_ckpt; /* push stage: time in snapshots and checkpoints */
+  long n_snap, n_ckpt;
 };
 
 /* Builds the particles of the scene and the decomposition. Input errors

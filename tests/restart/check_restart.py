@@ -8,6 +8,8 @@ B. SIGTERM: the run checkpoints at the next step and exits 0; restarted on
 C. A run driven unstable (cfl far too large): exit code 1, a message with
    the step, the particle and the reason; its last checkpoint restarts
    (with a sane cfl).
+C2. The same on 2 ranks: every rank stops, none hangs.
+E. An output directory that already holds a run is refused (exit 2).
 D. The disk fills up (a 1 MiB tmpfs): the run stops with a non-zero exit
    code and a message; no snapshot or checkpoint under a final name is
    half-written; the newest checkpoint restarts elsewhere.
@@ -103,6 +105,20 @@ r2 = sandsph(["--restart", d, "--set", "time.cfl=0.2", "--set", "geostatic.enabl
 print(r2.stdout)
 rep.check(r2.returncode == 0 and "restarted from" in r2.stdout,
           "C: the last checkpoint before the blow-up restarts (with cfl = 0.2)")
+
+# C2: the same blow-up on 2 ranks: the failing rank stops every rank (no hang)
+d = tempfile.mkdtemp(prefix="sandsph-unstable2-")
+t0 = time.time()
+r = sandsph(["--output", d, "--force", "--set", "time.cfl=1.8", "--set", "geostatic.enabled=false"] + COMMON,
+            ranks=2)
+rep.check(r.returncode != 0 and "numerical blow-up at step" in r.stdout and time.time() - t0 < 60,
+          "C2: on 2 ranks the blow-up stops all ranks (exit %d after %.1f s) with the message"
+          % (r.returncode, time.time() - t0))
+
+# E: an output directory that holds a run is refused without --force/--restart
+r = sandsph(["--output", ref] + COMMON)
+rep.check(r.returncode == 2 and "already holds a run" in r.stdout,
+          "E: a directory holding a run is refused (exit %d) and left alone" % r.returncode)
 
 # D: disk full
 mnt = tempfile.mkdtemp(prefix="sandsph-full-")

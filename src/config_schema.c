@@ -156,7 +156,7 @@ static const struct config_key walls_keys[] = {
     {.name = "stress_extrapolation", ENUM(wall_stress_names), .unit = "",
      .def = "diagonal", .offset = CFG(wall_stress),
      .doc = "stress given to wall particles (Adami extrapolation): full diagonal or isotropic"},
-    {.name = "repulsion", DOUBLE, .unit = "-", .def = "0.01", IN(0, 10),
+    {.name = "repulsion", DOUBLE, .unit = "-", .def = "0.1", IN(0, 10),
      .offset = CFG(wall_repulsion),
      .doc = "penalty against wall penetration: soil closer than 0.75 spacing to a wall "
             "particle is pushed back with an acceleration repulsion c_p^2 / spacing "

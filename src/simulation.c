@@ -28,11 +28,12 @@ static void walls_init(struct sph_sim *s) {
     rw->mobile = wc->velocity[0] != 0.0 || wc->velocity[1] != 0.0;
     if (wc->shape == sph_shape_box) {
       const double dx = c->spacing;
-      rw->is_box = wc->box[1] - wc->box[0] > 2.5 * dx && wc->box[3] - wc->box[2] > 2.5 * dx;
-      rw->inner[0] = wc->box[0] + dx;
-      rw->inner[1] = wc->box[1] - dx;
-      rw->inner[2] = wc->box[2] + dx;
-      rw->inner[3] = wc->box[3] - dx;
+      rw->is_box = wc->box[1] - wc->box[0] > 2.9 * dx && wc->box[3] - wc->box[2] > 2.9 * dx;
+      /* within a quarter spacing of the middle layer of a 3-layer wall */
+      rw->inner[0] = wc->box[0] + 1.25 * dx;
+      rw->inner[1] = wc->box[1] - 1.25 * dx;
+      rw->inner[2] = wc->box[2] + 1.25 * dx;
+      rw->inner[3] = wc->box[3] - 1.25 * dx;
       double bw = wc->box[1] - wc->box[0], bh = wc->box[3] - wc->box[2];
       if (bw >= bh) rw->normal[1] = cy > 0.5 * (wc->box[2] + wc->box[3]) ? 1.0 : -1.0;
       else rw->normal[0] = cx > 0.5 * (wc->box[0] + wc->box[1]) ? 1.0 : -1.0;
@@ -129,7 +130,7 @@ static void check_state(struct sph_sim *s) {
         if (!rw->is_box) continue;
         double x = p->x[0][i] - rw->disp[0], y = p->x[1][i] - rw->disp[1];
         if (x > rw->inner[0] && x < rw->inner[1] && y > rw->inner[2] && y < rw->inner[3]) {
-          snprintf(wall_msg, sizeof wall_msg, "it entered wall '%s' (more than one spacing deep)",
+          snprintf(wall_msg, sizeof wall_msg, "it entered wall '%s' (1.25 spacings deep)",
                    s->cfg.walls[w].name);
           why = wall_msg;
         }

@@ -23,7 +23,7 @@ struct sph_wall {
   int mobile;
   double disp[2];       /* current displacement (set by walls_set_motion) */
   int is_box;
-  double inner[4];      /* box shrunk by one spacing: soil inside it has entered the wall */
+  double inner[4];      /* box shrunk by 1.25 spacings: soil inside it has entered the wall */
 };
 
 /* Per-material constants used in the loops. */

@@ -23,7 +23,10 @@ void simulation_diagnostics(struct sph_sim *s, struct sph_diagnostics *d) {
       if (p->kind[i] != sph_kind_soil) { q[Q_NWALL] += 1; continue; }
       double m = p->mass[i], V = m / p->rho[i];
       double v2 = p->v[0][i] * p->v[0][i] + p->v[1][i] * p->v[1][i];
-      double a2 = p->a[0][i] * p->a[0][i] + p->a[1][i] * p->a[1][i];
+      /* residual force per mass, without the damping of the geostatic stage */
+      const double rx = p->a[0][i] + s->damping * p->v[0][i];
+      const double ry = p->a[1][i] + s->damping * p->v[1][i];
+      double a2 = rx * rx + ry * ry;
       double dxy = 0.5 * (p->l[1][i] + p->l[2][i]);
       double sd = p->sig[S_XX][i] * p->l[0][i] + p->sig[S_YY][i] * p->l[3][i] +
                   2.0 * p->sig[S_XY][i] * dxy;

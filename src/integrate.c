@@ -7,11 +7,38 @@
 #include "sandsph/error.h"
 #include "sandsph/simulation.h"
 
+/* Box walls (>= 3 layers) are impenetrable: a soil particle that crossed
+ * the soil-facing side of one is put back on that face and loses its
+ * velocity into the wall (relative to the wall). The Adami wall stress
+ * keeps soil away from walls in normal states; this catches the squeeze at
+ * the corner between a mobile wall and the base. Returns 1 if moved. */
+static int wall_contact(const struct sph_sim *s, double *x, double *y, double *vx, double *vy) {
+  int moved = 0;
+  for (int w = 0; w < s->nwalls; w++) {
+    const struct sph_wall *rw = &s->walls[w];
+    if (!rw->is_box) continue;
+    const double x0 = rw->box[0] + rw->disp[0], x1 = rw->box[1] + rw->disp[0];
+    const double y0 = rw->box[2] + rw->disp[1], y1 = rw->box[3] + rw->disp[1];
+    if (!(*x > x0 && *x < x1 && *y > y0 && *y < y1)) continue;
+    const double nx = rw->normal[0], ny = rw->normal[1];
+    if (nx > 0) *x = x1; else if (nx < 0) *x = x0;
+    if (ny > 0) *y = y1; else if (ny < 0) *y = y0;
+    const double vn = (*vx - rw->vnow[0]) * nx + (*vy - rw->vnow[1]) * ny;
+    if (vn < 0) {
+      *vx -= vn * nx;
+      *vy -= vn * ny;
+    }
+    moved = 1;
+  }
+  return moved;
+}
+
 void integrate_advance(struct sph_sim *s, size_t begin, size_t end) {
   struct sph_particles *p = &s->p;
   const double dt = s->dt;
   const double rmin = s->cfg.density_min, rmax = s->cfg.density_max;
-#pragma omp parallel for schedule(static)
+  long contacts = 0;
+#pragma omp parallel for schedule(static) reduction(+ : contacts)
   for (size_t i = begin; i < end; i++) {
     if (p->kind[i] != sph_kind_soil) continue;
     const struct sph_material *m = &s->mat[p->material[i]];
@@ -19,6 +46,7 @@ void integrate_advance(struct sph_sim *s, size_t begin, size_t end) {
     p->v[1][i] += dt * p->a[1][i];
     p->x[0][i] += dt * p->v[0][i];
     p->x[1][i] += dt * p->v[1][i];
+    contacts += wall_contact(s, &p->x[0][i], &p->x[1][i], &p->v[0][i], &p->v[1][i]);
     double rho = p->rho[i] + dt * p->drho[i];
     if (rho < rmin * m->rho0) rho = rmin * m->rho0;
     if (rho > rmax * m->rho0) rho = rmax * m->rho0;
@@ -39,4 +67,6 @@ void integrate_advance(struct sph_sim *s, size_t begin, size_t end) {
     p->eps_p[i] += dep;
     p->dplastic[i] = dep / dt;
   }
+#pragma omp atomic
+  s->wall_contacts += contacts;
 }

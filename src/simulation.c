@@ -29,11 +29,7 @@ static void walls_init(struct sph_sim *s) {
     if (wc->shape == sph_shape_box) {
       const double dx = c->spacing;
       rw->is_box = wc->box[1] - wc->box[0] > 2.9 * dx && wc->box[3] - wc->box[2] > 2.9 * dx;
-      /* within a quarter spacing of the middle layer of a 3-layer wall */
-      rw->inner[0] = wc->box[0] + 1.25 * dx;
-      rw->inner[1] = wc->box[1] - 1.25 * dx;
-      rw->inner[2] = wc->box[2] + 1.25 * dx;
-      rw->inner[3] = wc->box[3] - 1.25 * dx;
+      for (int q = 0; q < 4; q++) rw->box[q] = wc->box[q];
       double bw = wc->box[1] - wc->box[0], bh = wc->box[3] - wc->box[2];
       if (bw >= bh) rw->normal[1] = cy > 0.5 * (wc->box[2] + wc->box[3]) ? 1.0 : -1.0;
       else rw->normal[0] = cx > 0.5 * (wc->box[0] + wc->box[1]) ? 1.0 : -1.0;
@@ -119,22 +115,10 @@ static void check_state(struct sph_sim *s) {
     const char *why = NULL;
     double sum = p->x[0][i] + p->x[1][i] + p->v[0][i] + p->v[1][i] + p->rho[i] +
                  p->sig[S_XX][i] + p->sig[S_YY][i] + p->sig[S_ZZ][i] + p->sig[S_XY][i];
-    char wall_msg[128];
     if (!isfinite(sum)) why = "a NaN or Inf in its position, velocity, density or stress";
     else if (p->x[1][i] < dom[2] || p->x[1][i] > dom[3] ||
              (!s->cfg.periodic_x && (p->x[0][i] < dom[0] || p->x[0][i] > dom[1])))
       why = "it left the domain";
-    else
-      for (int w = 0; w < s->nwalls && !why; w++) {
-        const struct sph_wall *rw = &s->walls[w];
-        if (!rw->is_box) continue;
-        double x = p->x[0][i] - rw->disp[0], y = p->x[1][i] - rw->disp[1];
-        if (x > rw->inner[0] && x < rw->inner[1] && y > rw->inner[2] && y < rw->inner[3]) {
-          snprintf(wall_msg, sizeof wall_msg, "it entered wall '%s' (1.25 spacings deep)",
-                   s->cfg.walls[w].name);
-          why = wall_msg;
-        }
-      }
     if (why)
       sph_error("numerical blow-up at step %ld (t = %g s, dt = %g s): particle %lld at "
                 "(%g, %g) with velocity (%g, %g) m/s: %s. Reduce [time] cfl or check "
@@ -250,13 +234,24 @@ void simulation_step(struct sph_sim *s) {
       artificial_stress_compute(s, h->recv_begin[0], h->recv_end[0]);
       artificial_stress_compute(s, h->recv_begin[1], h->recv_end[1]);
     }
+    /* only the edge blocks read ghosts, so only they wait for the wall halo */
     for (int k = 0; k < nb; k++) {
+      if (k == 0 || k == nb - 1) {
 #pragma omp task depend(in : dep_ext[k], dep_ext[k + 1], dep_ext[k + 2], tok_walls) \
     depend(out : dep_rates[k + 1])
-      {
-        size_t b, e;
-        block_range(s, k, nb, &b, &e);
-        sph_rates_compute(s, b, e);
+        {
+          size_t b, e;
+          block_range(s, k, nb, &b, &e);
+          sph_rates_compute(s, b, e);
+        }
+      } else {
+#pragma omp task depend(in : dep_ext[k], dep_ext[k + 1], dep_ext[k + 2]) \
+    depend(out : dep_rates[k + 1])
+        {
+          size_t b, e;
+          block_range(s, k, nb, &b, &e);
+          sph_rates_compute(s, b, e);
+        }
       }
     }
     for (int k = 0; k < nb; k++) {
@@ -512,8 +507,10 @@ long simulation_run(struct sph_sim *s, struct sph_output *out, long max_steps) {
     output_snapshot(out, &s->p, &d);
     s->snapshots_written++;
   }
-  long migrated = s->migrated;
+  long migrated = s->migrated, contacts = s->wall_contacts;
   MPI_Allreduce(MPI_IN_PLACE, &migrated, 1, MPI_LONG, MPI_SUM, s->comm);
+  MPI_Allreduce(MPI_IN_PLACE, &contacts, 1, MPI_LONG, MPI_SUM, s->comm);
+  sph_message("walls: %ld times a soil particle was put back on a box wall face", contacts);
   sph_message("decomposition: %ld rebalances, last imbalance %.3f (max/mean cost - 1)",
               s->rebalances, s->imbalance);
   long steps = s->step - steps_start;

@@ -35,6 +35,8 @@ void walls_set_motion(struct sph_sim *s, double t, double *shortening) {
     wall_motion(&s->walls[w], s->stage == sph_stage_push ? t : 0.0, d[w], v[w], acc);
     s->walls[w].disp[0] = d[w][0];
     s->walls[w].disp[1] = d[w][1];
+    s->walls[w].vnow[0] = v[w][0];
+    s->walls[w].vnow[1] = v[w][1];
     if (s->walls[w].mobile) {
       double m = sqrt(d[w][0] * d[w][0] + d[w][1] * d[w][1]);
       if (m > sh) sh = m;

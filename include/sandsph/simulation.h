@@ -21,9 +21,9 @@ struct sph_wall {
   double normal[2];     /* unit normal pointing into the soil (free slip) */
   int slip;
   int mobile;
-  double disp[2];       /* current displacement (set by walls_set_motion) */
-  int is_box;
-  double inner[4];      /* box shrunk by 1.25 spacings: soil inside it has entered the wall */
+  double disp[2], vnow[2]; /* current displacement and velocity (walls_set_motion) */
+  int is_box;           /* a box at least 3 layers thick: impenetrable (integrate.c) */
+  double box[4];        /* xmin xmax ymin ymax at rest */
 };
 
 /* Per-material constants used in the loops. */
@@ -79,6 +79,7 @@ struct sph_sim {
   double a_max, v_max;  /* last step, owned soil, reduced */
   double shortening;
   long rebuilds;
+  long wall_contacts;   /* soil particles put back on a box wall face (this rank) */
   long migrated;
   long rebalances;      /* times the column split was redone */
   double imbalance;     /* last measured max/mean cost - 1 */

@@ -79,7 +79,18 @@ rep.check(open(os.path.join(d, "series.csv")).read() == ref_series, "A: series.c
 d = tempfile.mkdtemp(prefix="sandsph-term-")
 p = subprocess.Popen([exe, "run", scene, "--output", d, "--force"] + SLOW,
                      env=ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-time.sleep(1.5)
+# signal once the push has started (a push-stage row in series.csv), so
+# the test does not depend on the speed of the machine
+series = os.path.join(d, "series.csv")
+deadline = time.time() + 120
+while time.time() < deadline and p.poll() is None:
+    try:
+        rows = open(series).read().splitlines()[1:]
+    except OSError:
+        rows = []
+    if any(r.split(",")[1] == "1" and int(r.split(",")[0]) > 400 for r in rows if r.count(",") > 2):
+        break
+    time.sleep(0.05)
 p.send_signal(signal.SIGTERM)
 out, _ = p.communicate(timeout=120)
 print(out)

@@ -488,7 +488,6 @@ int checkpoint_read(struct sph_sim *s, const char *path, const char *config_text
   double *cost = sph_calloc(ncx, sizeof(double));
   for (size_t i = 0; i < p->n; i++) cost[grid_column_of(&s->grid, p->xr[0][i])] += 1.0;
   MPI_Allreduce(MPI_IN_PLACE, cost, ncx, MPI_DOUBLE, MPI_SUM, s->comm);
-  extern void decomposition_split(const double *cost, int ncol, int nranks, int *bounds);
   decomposition_split(cost, ncx, s->nranks, s->col_bounds);
   free(cost);
   grid_set_columns(&s->grid, s->col_bounds[s->rank], s->col_bounds[s->rank + 1]);

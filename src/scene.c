@@ -199,7 +199,6 @@ void scene_build(struct sph_sim *s, int *nerrors) {
   double *cost = sph_calloc(ncx, sizeof(double));
   for (size_t i = 0; i < n; i++) cost[grid_column_of(&s->grid, cand[i].x)] += 1.0;
   s->col_bounds = sph_malloc((s->nranks + 1) * sizeof(int));
-  extern void decomposition_split(const double *cost, int ncol, int nranks, int *bounds);
   decomposition_split(cost, ncx, s->nranks, s->col_bounds);
   free(cost);
   grid_set_columns(&s->grid, s->col_bounds[s->rank], s->col_bounds[s->rank + 1]);

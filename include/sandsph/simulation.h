@@ -134,6 +134,9 @@ void artificial_stress_compute(struct sph_sim *s, size_t begin, size_t end);
 void integrate_advance(struct sph_sim *s, size_t begin, size_t end);
 double timestep_compute(const struct sph_sim *s);
 int decomposition_balance(struct sph_sim *s, double trigger);
+/* The partitioner: contiguous column ranges of equal cost, >= 1 column per
+ * rank (bounds has nranks + 1 entries). */
+void decomposition_split(const double *cost, int ncol, int nranks, int *bounds);
 /* Re-bins, migrates and rebuilds ghosts. keep_reference = 1 bins by the
  * positions of the last rebuild (restart), else the current positions
  * become the new reference. */

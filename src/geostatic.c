@@ -8,6 +8,18 @@
 #include "sandsph/progress.h"
 #include "sandsph/simulation.h"
 
+/* The push starts from rest; displacements are measured from here. */
+void geostatic_come_to_rest(struct sph_sim *s) {
+  struct sph_particles *p = &s->p;
+  for (size_t i = 0; i < p->n; i++) {
+    if (p->kind[i] != sph_kind_soil) continue;
+    p->v[0][i] = p->v[1][i] = 0.0;
+    p->x0[0][i] = p->x[0][i];
+    p->x0[1][i] = p->x[1][i];
+  }
+  s->v_max = 0.0;
+}
+
 int geostatic_run(struct sph_sim *s, struct sph_output *out) {
   const struct sph_config *c = &s->cfg;
   s->stage = sph_stage_geostatic;
@@ -42,15 +54,7 @@ int geostatic_run(struct sph_sim *s, struct sph_output *out) {
                     (double)s->step / c->geo_max_steps, 0);
   }
   if (out) output_series(out, &d);
-  /* start the push from rest, displacements measured from here */
-  struct sph_particles *p = &s->p;
-  for (size_t i = 0; i < p->n; i++) {
-    if (p->kind[i] != sph_kind_soil) continue;
-    p->v[0][i] = p->v[1][i] = 0.0;
-    p->x0[0][i] = p->x[0][i];
-    p->x0[1][i] = p->x[1][i];
-  }
-  s->v_max = 0.0;
+  geostatic_come_to_rest(s);
   sph_message("geostatic %s after %ld steps (%.1f s wall): kinetic/(M g H) = %.3g (tol %.3g), "
               "rms residual acceleration = %.3g g (tol %.3g)",
               converged ? "converged" : "NOT converged (max_steps reached)", s->step,

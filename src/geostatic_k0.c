@@ -73,7 +73,6 @@ double geostatic_density_from_stress(const struct sph_sim *s, int material,
 
 void geostatic_settle(struct sph_sim *s, struct sph_output *out, long steps) {
   const struct sph_config *c = &s->cfg;
-  struct sph_particles *p = &s->p;
   s->stage = sph_stage_geostatic;
   s->damping = c->geo_damping * s->c_max / s->h;
   s->step = 0;
@@ -83,13 +82,7 @@ void geostatic_settle(struct sph_sim *s, struct sph_output *out, long steps) {
   struct sph_diagnostics d;
   simulation_diagnostics(s, &d);
   if (out && steps > 0) output_series(out, &d);
-  for (size_t i = 0; i < p->n; i++) {
-    if (p->kind[i] != sph_kind_soil) continue;
-    p->v[0][i] = p->v[1][i] = 0.0;
-    p->x0[0][i] = p->x[0][i];
-    p->x0[1][i] = p->x[1][i];
-  }
-  s->v_max = 0.0;
+  geostatic_come_to_rest(s);
   const double g = c->gravity > 0 ? c->gravity : 1.0;
   if (steps > 0)
     sph_message("geostatic settle: %ld damped steps (%.2f s wall): kinetic/(M g H) = %.3g, "

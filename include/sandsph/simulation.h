@@ -148,6 +148,9 @@ void halo_wait(struct sph_sim *s, int fields);
 double decomposition_imbalance(struct sph_sim *s);
 void halo_free(struct sph_halo *h);
 int geostatic_run(struct sph_sim *s, struct sph_output *out);
+/* Zero the soil velocities and take the current positions as the reference
+ * for displacements: the end of every geostatic method. */
+void geostatic_come_to_rest(struct sph_sim *s);
 
 /* fields for halo_exchange */
 enum { halo_state = 1, halo_walls = 2 };

@@ -10,22 +10,8 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
-
-
-class Report:
-    def __init__(self, name):
-        self.name, self.passed, self.failed = name, 0, 0
-
-    def check(self, ok, what):
-        print("%s: %s: %s" % (self.name, "PASS" if ok else "FAIL", what))
-        if ok:
-            self.passed += 1
-        else:
-            self.failed += 1
-
-    def finish(self):
-        print("%d passed, %d failed" % (self.passed, self.failed))
-        sys.exit(1 if self.failed else 0)
+sys.path.insert(0, os.path.join(ROOT, "tests", "physics"))
+from scenelib import Report  # noqa: E402,F401  (shared test helpers)
 
 
 def lattice(x0, x1, y0, y1, d):

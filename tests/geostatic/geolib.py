@@ -1,18 +1,18 @@
 """Helpers for the geostatic tests: run sandsph (messages kept), parse the
 geostatic report lines, read snapshots and the time series."""
 import csv
-import glob
 import os
 import re
 import subprocess
 import sys
 import tempfile
 
-import h5py
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(ROOT, "tests", "physics"))
+from scenelib import Report, load, snapshots  # noqa: E402,F401  (shared test helpers)
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
            OMPI_MCA_rmaps_base_oversubscribe="1")
 
@@ -47,33 +47,7 @@ def start_residual(stdout):
     return m.group(1), float(m.group(2)), float(m.group(3)), float(m.group(4))
 
 
-def load(path):
-    with h5py.File(path, "r") as f:
-        d = {k: f[k][...] for k in f.keys()}
-        attrs = {k: f.attrs[k] for k in f.attrs.keys()}
-    order = np.argsort(d["gid"])
-    d = {k: v[order] for k, v in d.items()}
-    d["attrs"] = attrs
-    return d
-
-
-def snapshots(out):
-    return sorted(glob.glob(os.path.join(out, "snap_*.h5")))
-
-
 def series(out):
     with open(os.path.join(out, "series.csv")) as f:
         rows = list(csv.DictReader(f))
     return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
-
-
-class Report:
-    def __init__(self, name):
-        self.name, self.failed = name, 0
-
-    def check(self, ok, what):
-        print("%s: %s: %s" % (self.name, "PASS" if ok else "FAIL", what), flush=True)
-        self.failed += 0 if ok else 1
-
-    def finish(self):
-        sys.exit(1 if self.failed else 0)

@@ -6,14 +6,15 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
 exe=build/src/sandsph
+ranks=${RANKS:-2}   # docs/results.md: 2 ranks x 1 thread on the 2-core VM
 run() { # name scene args...
   local name=$1 scene=$2; shift 2
   local t0=$(date +%s)
-  $exe run "$scene" --output "runs/$name" --force --quiet "$@"
+  mpiexec -n "${RANKS:-$ranks}" --bind-to none $exe run "$scene" --output "runs/$name" --force --quiet "$@"
   echo "$name: $(( $(date +%s) - t0 )) s wall"
   /usr/bin/python3 tools/analyze_run.py "runs/$name" --quiet || true
 }
-what=${1:-all}
+what=${1:-all}   # or one section: stable_wedge shortening spoint calibration tilting tilting_c0 taper spoint_long spoint_long_weak appendix backstop
 if [ "$what" = all ] || [ "$what" = stable_wedge ]; then
   for v in 0.02 0.01 0.005; do   # paper Fig. 4: rate dependence (quick: E = 0.5 MPa, 2.5 mm)
     run "stable_wedge_v$v" config/stable_wedge_quick.ini --set "wall.mobile.velocity=-$v 0" \
@@ -29,5 +30,52 @@ fi
 if [ "$what" = all ] || [ "$what" = calibration ]; then
   for phi in 20 30 40; do        # paper Fig. 1 (quick): infinite slope alpha = 30
     run "slope_a30_phi$phi" config/slope_quick.ini --set "material.quartz_sand.friction=$phi"
+  done
+fi
+if [ "$what" = all ] || [ "$what" = tilting ]; then
+  for phi in 20 25 30 32 35 40 45 50; do   # basal friction by tilting table, 1 rank each
+    RANKS=1 run "slope_ramp_phi$phi" config/slope_ramp_quick.ini --set "material.quartz_sand.friction=$phi"
+  done
+fi
+if [ "$what" = all ] || [ "$what" = tilting ] || [ "$what" = tilting_c0 ]; then
+  for phi in 20 25 30 32 35 40 45 50; do   # the same without cohesion: friction alone
+    RANKS=1 run "slope_ramp_c0_phi$phi" config/slope_ramp_quick.ini --set "material.quartz_sand.friction=$phi" \
+        --set material.quartz_sand.cohesion=0
+  done
+fi
+if [ "$what" = all ] || [ "$what" = taper ]; then
+  for b in -5 0 5 10 15 20; do   # paper Fig. 9: taper vs decollement dip beta
+    run "taper_sand_b$b" config/taper_sand_quick.ini --set "gravity.tilt=$b"
+  done
+  for b in 0 10; do
+    run "taper_weak_b$b" config/taper_weak_quick.ini --set "gravity.tilt=$b"
+  done
+fi
+if [ "$what" = all ] || [ "$what" = spoint_long ]; then
+  run spoint_long_quick config/spoint_long_quick.ini
+fi
+if [ "$what" = all ] || [ "$what" = spoint_long ] || [ "$what" = spoint_long_weak ]; then
+  run spoint_long_weak_quick config/spoint_long_weak_quick.ini
+fi
+if [ "$what" = all ] || [ "$what" = appendix ]; then
+  # paper appendix: dilation and cohesion on the shortening benchmark
+  # (psi = 0, c = 10 Pa is shortening_quick itself)
+  for psi in 5 11; do
+    run "shortening_psi$psi" config/shortening_quick.ini --set output.snapshot_shortening=0.005 \
+        --set "material.quartz_sand.dilation=$psi"
+  done
+  for c in 50 100; do
+    run "shortening_c$c" config/shortening_quick.ini --set output.snapshot_shortening=0.005 \
+        --set "material.quartz_sand.cohesion=$c"
+  done
+fi
+if [ "$what" = all ] || [ "$what" = backstop ]; then
+  # paper 5.2: indenters of Byrne et al. (1993), both bases
+  for base in "" _weak; do
+    for angle in 30 15 75; do
+      for type in 1 2 3; do
+        run "backstop_type${type}_${angle}${base}_quick" "config/backstop_type${type}_${angle}${base}_quick.ini"
+      done
+    done
   done
 fi

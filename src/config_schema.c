@@ -141,6 +141,13 @@ static const struct config_key gravity_keys[] = {
     {.name = "tilt", DOUBLE, .unit = "deg", .def = "0", IN(-90, 90),
      .offset = CFG(gravity_tilt),
      .doc = "rotation of gravity: the basal (decollement) dip beta"},
+    {.name = "tilt_rate", DOUBLE, .unit = "deg/s", .def = "0", IN(-100, 100),
+     .offset = CFG(gravity_tilt_rate),
+     .doc = "tilt grows by this rate during the push stage (tilting-table slope "
+            "tests; the geostatic stage uses tilt)"},
+    {.name = "tilt_max", DOUBLE, .unit = "deg", .def = "90", IN(-90, 90),
+     .offset = CFG(gravity_tilt_max),
+     .doc = "bound on |tilt| reached by tilt_rate"},
 };
 
 static const struct config_key time_keys[] = {

@@ -44,6 +44,17 @@ static void walls_init(struct sph_sim *s) {
   }
 }
 
+/* Tilting-table runs turn gravity during the push stage; push time t. */
+void simulation_set_gravity(struct sph_sim *s, double t) {
+  const struct sph_config *c = &s->cfg;
+  double deg = c->gravity_tilt + c->gravity_tilt_rate * t;
+  if (c->gravity_tilt_rate != 0.0 && fabs(deg) > c->gravity_tilt_max)
+    deg = copysign(c->gravity_tilt_max, deg);
+  const double tilt = deg * M_PI / 180.0;
+  s->g[0] = c->gravity * sin(tilt);
+  s->g[1] = -c->gravity * cos(tilt);
+}
+
 int simulation_init(struct sph_sim *s, const struct sph_config *cfg, MPI_Comm comm, int quiet) {
   memset(s, 0, sizeof *s);
   s->cfg = *cfg;
@@ -66,9 +77,7 @@ int simulation_init(struct sph_sim *s, const struct sph_config *cfg, MPI_Comm co
   s->spacing = cfg->spacing;
   s->h = cfg->h_over_spacing * cfg->spacing;
   kernel_init(&s->kern, cfg->kernel, 2, s->h);
-  const double tilt = cfg->gravity_tilt * M_PI / 180.0;
-  s->g[0] = cfg->gravity * sin(tilt);
-  s->g[1] = -cfg->gravity * cos(tilt);
+  simulation_set_gravity(s, 0.0);
   s->wall_rho = cfg->materials[0].density;
   s->skin = s->kern.support * cfg->neighbour_skin;
   grid_init(&s->grid, cfg->domain, s->kern.support + s->skin, cfg->periodic_x);
@@ -259,6 +268,7 @@ void simulation_step(struct sph_sim *s) {
   }
   }
   if (s->stage == sph_stage_push) s->time += s->dt;
+  if (s->cfg.gravity_tilt_rate != 0.0) simulation_set_gravity(s, s->time);
   walls_set_motion(s, s->time, &s->shortening);
   double m[3] = {0, 0, 0};
   for (int k = 0; k < nb; k++)
@@ -436,6 +446,7 @@ long simulation_run(struct sph_sim *s, struct sph_output *out, long max_steps) {
   } else if (!s->resumed) {
     push_start(s, out);
   }
+  simulation_set_gravity(s, s->time); /* a restart continues a tilt ramp */
   s->t_halo = s->t_compute = s->t_rebuild = s->t_output = 0.0; /* push stage only */
   s->t_snap = s->t_ckpt = 0.0;
   s->n_snap = s->n_ckpt = 0;

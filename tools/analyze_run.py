@@ -24,7 +24,8 @@ face plus the shortening in the direction of its velocity.
 
 Columns, single/double: snapshot, time, shortening, stage, alpha, taper,
 alpha_p, alpha_r, taper_p, taper_r, toe_x, toe_fit_x, toe_r_x, crest_x,
-crest_y, height, length, wall_x, n_bands_forward, n_bands_backward (bands
+crest_y, height, length, wall_x, volume_change (soil volume sum m/rho
+relative to the first snapshot), n_bands_forward, n_bands_backward (bands
 reaching the surface in that snapshot). Single: alpha/taper, toe_x = the
 wedge toe, length = from the toe to the wall end of the envelope.
 Double: alpha_p/alpha_r (prowedge/retrowedge), toe_x = prowedge toe,
@@ -50,8 +51,9 @@ import sandsph_read as sr  # noqa: E402
 NAN = float("nan")
 WEDGE_COLUMNS = ("snapshot", "time", "shortening", "stage", "alpha", "taper", "alpha_p",
                  "alpha_r", "taper_p", "taper_r", "toe_x", "toe_fit_x", "toe_r_x", "crest_x",
-                 "crest_y", "height", "length", "wall_x", "n_bands_forward", "n_bands_backward")
-SLOPE_COLUMNS = ("snapshot", "time", "stage", "phi_b", "N", "T", "n_base", "vx_mean")
+                 "crest_y", "height", "length", "wall_x", "volume_change", "n_bands_forward",
+                 "n_bands_backward")
+SLOPE_COLUMNS = ("snapshot", "time", "stage", "alpha", "phi_b", "N", "T", "n_base", "vx_mean")
 THRUST_COLUMNS = ("id", "vergence", "order", "shortening", "dip_top", "dip", "dip_top_horizontal",
                   "x_top", "y_top", "x_bottom", "y_bottom", "length", "n", "n_seen",
                   "last_shortening")
@@ -88,12 +90,15 @@ def scene_info(cfg):
     info["name"] = cfg.get("run", {}).get("name", "run")
     info["spacing"] = _num(cfg.get("particles", {}).get("spacing"))
     info["tilt"] = _num(cfg.get("gravity", {}).get("tilt", 0), 0.0)
+    info["tilt_rate"] = _num(cfg.get("gravity", {}).get("tilt_rate", 0), 0.0)
+    info["tilt_max"] = _num(cfg.get("gravity", {}).get("tilt_max", 90), 90.0)
     info["periodic"] = str(cfg.get("domain", {}).get("periodic_x", "false")).strip().lower() in TRUE
     mats = [s.split(".", 1)[1] for s in cfg if s.startswith("material.")]
     info["materials"] = mats
     info["friction"] = {m: _num(cfg["material." + m].get("friction", 32), 32.0) for m in mats}
     info["dilation"] = {m: _num(cfg["material." + m].get("dilation", 0), 0.0) for m in mats}
     info["cohesion"] = {m: _num(cfg["material." + m].get("cohesion", 10), 10.0) for m in mats}
+    info["density"] = [_num(cfg["material." + m].get("density", 1560), 1560.0) for m in mats]
     walls = []
     for s in cfg:
         if not s.startswith("wall."):
@@ -120,6 +125,42 @@ def scene_info(cfg):
         info["wall_x0"] = None
         info["wall_dir_x"] = 0.0
     return info
+
+
+def tilt_at(info, t):
+    """Slope angle (deg) at push time t: [gravity] tilt + tilt_rate t,
+    bounded by tilt_max (src/simulation.c)."""
+    a = info["tilt"] + info["tilt_rate"] * t
+    if info["tilt_rate"] != 0 and abs(a) > info["tilt_max"]:
+        a = math.copysign(info["tilt_max"], a)
+    return a
+
+
+def _tilt_ramp_summary(run_dir, info, phi, rows, summary, slide, quiet):
+    """Tilting table: the static basal friction from the onset of sliding
+    (sandsph_analysis.tilt_ramp_friction)."""
+    push = [r for r in rows if r["stage"] == 1]
+    if not push:
+        raise ValueError("%s: no push-stage snapshots" % run_dir)
+    a0 = math.radians(push[0]["alpha"])
+    n0 = push[0]["N"]
+    alpha = [r["alpha"] for r in push]
+    n_ref = [n0 * math.cos(math.radians(a)) / math.cos(a0) for a in alpha]
+    phib, onset, n = sa.tilt_ramp_friction(alpha, [r["N"] for r in push],
+                                           [r["T"] for r in push], n_ref)
+    summary.update(calibration="tilting table", alpha=None, tilt_rate=info["tilt_rate"],
+                   phi_b=phib, alpha_onset=onset, n_used=n, slide=slide,
+                   sliding=bool(np.isfinite(phib)),
+                   note="phi_b = median atan(|T|/N) at the base (soil within 2 spacings) over "
+                        "the snapshots from the onset of sliding (tilt more than 1 deg above "
+                        "atan(|T|/N)) while N >= 0.8 of its static value N0 cos(alpha)/cos("
+                        "alpha0); alpha_onset = tilt at the first of them (it lags the true "
+                        "onset by the ramp rate times the time the slide takes to show)")
+    _write_summary(run_dir, summary)
+    if not quiet:
+        print("%s: tilting table, phi = %g: phi_b = %.2f deg (%d sliding snapshots, from "
+              "alpha = %.2f deg), slide %.3g m" % (run_dir, phi, phib, n, onset, slide))
+    return summary
 
 
 def choose_mode(info, mode):
@@ -243,9 +284,12 @@ def analyze(run_dir, mode="auto", field="rate", lo=0.2, hi=0.8, threshold=None, 
                 slide += 0.5 * (vx + prev_v) * (t - prev_t)
             if stage == 1:
                 prev_t, prev_v = t, vx
-            rows.append(dict(snapshot=os.path.basename(sn.path), time=t, stage=stage, phi_b=fb,
+            rows.append(dict(snapshot=os.path.basename(sn.path), time=t, stage=stage,
+                             alpha=tilt_at(info, t if stage == 1 else 0.0), phi_b=fb,
                              N=N, T=T, n_base=nb, vx_mean=vx))
         write_csv(os.path.join(run_dir, "analysis.csv"), SLOPE_COLUMNS, rows)
+        if info["tilt_rate"] != 0:
+            return _tilt_ramp_summary(run_dir, info, phi, rows, summary, slide, quiet)
         push = [r for r in rows if r["stage"] == 1 and np.isfinite(r["N"])]
         if push:
             t_end = push[-1]["time"]
@@ -289,6 +333,8 @@ def analyze(run_dir, mode="auto", field="rate", lo=0.2, hi=0.8, threshold=None, 
                    thrust_predictions=ct.thrust_dips(phi, psi, psib),
                    thrust_angles=ct.thrust_angles(phi, psi))
     tracker = sa.ThrustTracker(d)
+    rho0 = np.array(info["density"] or [1560.0])
+    volume0 = None
     prev_eps = None
     bopt = dict(band_options or {})
     for k, sn in enumerate(snaps):
@@ -303,8 +349,13 @@ def analyze(run_dir, mode="auto", field="rate", lo=0.2, hi=0.8, threshold=None, 
             wall_x = info["wall_x0"] + info["wall_dir_x"] * sh
         else:
             wall_x = float(x.max() + d) if len(x) else NAN
+        # soil volume m / rho (masses from the reference densities of the
+        # particles' materials on the lattice: m = rho0 spacing^2)
+        mi = np.clip(s["material"][soil].astype(int), 0, len(rho0) - 1)
+        volume = float((rho0[mi] / s["density"][soil]).sum()) * d * d
+        volume0 = volume if volume0 is None else volume0
         row = dict(snapshot=os.path.basename(sn.path), time=t, shortening=sh, stage=stage,
-                   wall_x=wall_x)
+                   wall_x=wall_x, volume_change=volume / volume0 - 1.0)
         if mode == "single":
             r = sa.single_wedge(x, y, d, y_ref, wall_x, tilt=info["tilt"], lo=lo, hi=hi,
                                 threshold=threshold)

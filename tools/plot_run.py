@@ -91,14 +91,16 @@ def new_figure(lo, hi):
     return plt.figure(figsize=(w, h))
 
 
-def draw_field(snap, name, spacing, args, path):
+def draw_axis(fig, ax, snap, name, spacing, palette=2, sigma1=False, lo=None, hi=None,
+              colorbar=True, title=True):
+    """Draws one field of a snapshot on ax (particles as squares of the
+    lattice spacing, walls grey); returns the collection of the soil."""
     values, label, kind = field_values(snap, name)
     pos = snap["position"]
     soil = snap["kind"] == 0
     wall = ~soil
-    lo, hi = limits(pos, spacing) if len(pos) else (np.zeros(2), np.ones(2))
-    fig = new_figure(lo, hi)
-    ax = fig.add_subplot(111)
+    if lo is None or hi is None:
+        lo, hi = limits(pos, spacing) if len(pos) else (np.zeros(2), np.ones(2))
     if wall.any():
         ax.add_collection(PolyCollection(squares(pos[wall, :2], spacing),
                                          facecolors=WALL_COLOUR, edgecolors="none",
@@ -109,7 +111,7 @@ def draw_field(snap, name, spacing, args, path):
         coll = PolyCollection(squares(pos[soil, :2], spacing), edgecolors="none",
                               antialiased=False)
         if kind == "marker":
-            colours = PALETTES[args.palette]
+            colours = PALETTES[palette]
             k = len(colours)
             coll.set_array(np.mod(v, k))
             coll.set_cmap(ListedColormap(colours))
@@ -134,9 +136,9 @@ def draw_field(snap, name, spacing, args, path):
             coll.set_cmap(cmap)
             coll.set_norm(norm)
         ax.add_collection(coll)
-        if kind != "marker":
+        if kind != "marker" and colorbar:
             fig.colorbar(coll, ax=ax, label=label, shrink=0.9, pad=0.02)
-    if name == "pressure" and args.sigma1 and soil.any():
+    if name == "pressure" and sigma1 and soil.any():
         order = np.argsort(snap["gid"][soil], kind="stable")[::3]
         xy = pos[soil][order, :2]
         e = snap["sigma1"][soil][order]
@@ -147,12 +149,22 @@ def draw_field(snap, name, spacing, args, path):
     ax.set_xlim(lo[0], hi[0])
     ax.set_ylim(lo[1], hi[1])
     ax.set_aspect("equal")
+    if title:
+        a = snap["attrs"]
+        ax.set_title(f"{label if kind == 'marker' else name} - shortening "
+                     f"{1e3 * a.get('shortening', 0.0):.2f} mm, t = {a.get('time', 0.0):.4g} s, "
+                     f"step {a.get('step', 0)}", fontsize=10)
+    return coll
+
+
+def draw_field(snap, name, spacing, args, path):
+    pos = snap["position"]
+    lo, hi = limits(pos, spacing) if len(pos) else (np.zeros(2), np.ones(2))
+    fig = new_figure(lo, hi)
+    ax = fig.add_subplot(111)
+    draw_axis(fig, ax, snap, name, spacing, args.palette, args.sigma1, lo, hi)
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
-    a = snap["attrs"]
-    title = f"{label if kind == 'marker' else name} - shortening {1e3 * a.get('shortening', 0.0):.2f} mm, " \
-            f"t = {a.get('time', 0.0):.4g} s, step {a.get('step', 0)}"
-    ax.set_title(title, fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=args.dpi, bbox_inches="tight")
     plt.close(fig)

@@ -16,10 +16,14 @@ analysis.csv is analysed first (tools/analyze_run.py). Needs no display.
     tools/plot_studies.py calibration RUN_DIR... [--include-static]
         basal friction phi_b vs internal friction phi of infinite-slope
         runs, per slope angle, with least-squares lines through the origin
-        (Fig. 1)
+        (Fig. 1); tilting-table runs (slope_ramp_*.ini) are their own group
     tools/plot_studies.py taper RUN_DIR... [--phi-b 25.3 10] [--shortening M]
         taper alpha + beta vs basal dip beta, with both critical taper
         curves for each phi_b (Fig. 9)
+    tools/plot_studies.py panels RUN_DIR... [--shortening M ...]
+        [--fields markers,eps_p]
+        particle fields side by side: a row per run, a column per field
+        and shortening (Figs. 16, 17, 19, 20)
 
 Common options: --out FILE.png (default: study_<kind>.png in the current
 directory), --labels A,B,... (legend names; default the run names),
@@ -40,6 +44,8 @@ import numpy as np  # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import analyze_run as ar  # noqa: E402
 import critical_taper as ct  # noqa: E402
+import plot_run as pr  # noqa: E402
+import sandsph_read as sr  # noqa: E402
 
 COLOURS = plt.rcParams["axes.prop_cycle"].by_key()["color"]
 
@@ -164,13 +170,14 @@ def calibration_fit(runs, include_static=False):
     sum(phi^2)) over the runs that slide (all with include_static)."""
     groups = {}
     for d, s, rows, _ in runs:
-        a = round(_val(s.get("alpha", s.get("tilt"))), 6)
+        # fixed slopes group by alpha; tilting-table runs form their own group
+        a = s.get("calibration") or round(_val(s.get("alpha", s.get("tilt"))), 6)
         g = groups.setdefault(a, ([], [], []))
         g[0].append(_val(s.get("phi")))
         g[1].append(_val(s.get("phi_b")))
         g[2].append(not s.get("sliding", True))
     res, allp, allb = {}, [], []
-    for a, (p, b, st) in sorted(groups.items()):
+    for a, (p, b, st) in sorted(groups.items(), key=lambda kv: str(kv[0])):
         p, b, st = np.array(p), np.array(b), np.array(st, bool)
         use = np.isfinite(p) & np.isfinite(b) & (include_static | ~st)
         k = float((p[use] * b[use]).sum() / (p[use] ** 2).sum()) if use.any() else float("nan")
@@ -182,6 +189,16 @@ def calibration_fit(runs, include_static=False):
     return res, kall
 
 
+def steady_shear_phi_b(phi_deg):
+    """Basal friction (deg) of a layer in steady simple shear along the
+    base for the plane-strain Drucker-Prager match with psi = 0: sigma_zz
+    goes to the in-plane mean, ||s|| = sqrt(2) tau, so tan(phi_b) =
+    alpha_phi / sqrt(2) = sqrt(3) tan(phi) / sqrt(3 + 4 tan^2 phi)
+    (src/constitutive/drucker_prager.c, tests/unit/test_drucker_prager.c)."""
+    t = np.tan(np.radians(phi_deg))
+    return np.degrees(np.arctan(np.sqrt(3.0) * t / np.sqrt(3.0 + 4.0 * t * t)))
+
+
 def plot_calibration(runs, labels, out, dpi, include_static=False):
     """phi_b vs phi through the origin (Fig. 1)."""
     res, kall = calibration_fit(runs, include_static)
@@ -189,20 +206,26 @@ def plot_calibration(runs, labels, out, dpi, include_static=False):
     pmax = 1.0
     for i, (a, (k, p, b, st)) in enumerate(res.items()):
         c = COLOURS[i % len(COLOURS)]
-        ax.plot(p[~st], b[~st], "o", color=c, label=r"$\alpha$ = %g" % a)
+        name = a if isinstance(a, str) else r"$\alpha$ = %g" % a
+        ax.plot(p[~st], b[~st], "o", color=c, label=name)
         if st.any():
             ax.plot(p[st], b[st], "o", mfc="none", color=c,
-                    label=r"$\alpha$ = %g, no sliding (lower bound)" % a)
+                    label=name + ", no sliding (lower bound)")
         if np.isfinite(p).any():
             pmax = max(pmax, float(np.nanmax(p)))
         if np.isfinite(k):
             xx = np.array([0, pmax * 1.1])
-            ax.plot(xx, k * xx, "-", color=c, lw=1, label=r"$\phi_b$ = %.3f $\phi$ ($\alpha$ = %g)" % (k, a))
-        print("calibration: alpha = %g: phi_b = %.4f phi (%d runs)" % (a, k, len(p)))
+            ax.plot(xx, k * xx, "-", color=c, lw=1, label=r"$\phi_b$ = %.3f $\phi$ (%s)" % (k, name))
+        for pp, bb in zip(p, b):
+            print("calibration: %s: phi = %g: phi_b = %.2f" % (a, pp, bb))
+        print("calibration: %s: phi_b = %.4f phi (%d runs)" % (a, k, len(p)))
     if np.isfinite(kall):
         xx = np.array([0, pmax * 1.1])
         ax.plot(xx, kall * xx, "k--", lw=1, label=r"all: $\phi_b$ = %.3f $\phi$" % kall)
         ax.plot(xx, 0.79 * xx, ":", color="0.5", lw=1, label=r"paper: $\phi_b$ = 0.79 $\phi$")
+        ff = np.linspace(0.0, min(pmax * 1.1, 89.0), 100)
+        ax.plot(ff, steady_shear_phi_b(ff), "-.", color="0.3", lw=1,
+                label=r"DP plane-strain match, $\psi$ = 0, steady simple shear")
     print("calibration: all: phi_b = %.4f phi" % kall)
     ax.set_xlim(0, pmax * 1.1)
     ax.set_ylim(0, pmax * 1.1)
@@ -263,17 +286,59 @@ def plot_taper(runs, labels, out, dpi, phi_bs=None, shortening=None):
     return _save(fig, out, dpi)
 
 
+def plot_panels(run_dirs, labels, out, dpi, shortenings, fields, palette=2):
+    """A grid of particle fields: one row per run, one column per (field,
+    shortening); the paper's Figs. 16, 17, 19 and 20. All panels share
+    the x range of the soil."""
+    shortenings = shortenings or [None]
+    cols = [(f, sh) for sh in shortenings for f in fields]
+    picked = []
+    for d in run_dirs:
+        snaps = sr.list_snapshots(d)
+        if not snaps:
+            raise SystemExit("plot_studies.py: %s: no snapshots" % d)
+        row = []
+        for f, sh in cols:
+            sn = snaps[-1] if sh is None else sr.nearest_snapshot(snaps, sh)
+            row.append(sr.load_snapshot(sn.path))
+        picked.append(row)
+    lo, hi = np.array([np.inf, np.inf]), np.array([-np.inf, -np.inf])
+    spacing = pr.particle_spacing(picked[0][0])
+    for row in picked:
+        for snap in row:
+            soil = snap["kind"] == 0
+            p = snap["position"][soil, :2]
+            lo = np.minimum(lo, p.min(axis=0) - 2 * spacing)
+            hi = np.maximum(hi, p.max(axis=0) + 2 * spacing)
+    lo[1] = min(lo[1], 0.0)
+    w = 4.6 * len(cols)
+    h = len(run_dirs) * (w / len(cols)) * (hi[1] - lo[1]) / (hi[0] - lo[0]) + 0.6 * len(run_dirs) + 0.5
+    fig, axes = plt.subplots(len(run_dirs), len(cols), figsize=(w, max(h, 2.5)), squeeze=False)
+    for i, row in enumerate(picked):
+        for j, snap in enumerate(row):
+            ax = axes[i][j]
+            f, _ = cols[j]
+            pr.draw_axis(fig, ax, snap, f, pr.particle_spacing(snap), palette, lo=lo, hi=hi,
+                         colorbar=False, title=False)
+            sh = 100 * snap["attrs"].get("shortening", 0.0)
+            ax.set_title("%s: %s, %.1f cm" % (labels[i], f, sh), fontsize=8)
+            ax.tick_params(labelsize=6)
+    return _save(fig, out, dpi)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("kind", choices=("slope", "thrusts", "calibration", "taper"))
+    ap.add_argument("kind", choices=("slope", "thrusts", "calibration", "taper", "panels"))
     ap.add_argument("run_dirs", nargs="+")
     ap.add_argument("--out", help="PNG path (default study_<kind>.png)")
     ap.add_argument("--labels", help="comma-separated legend names, one per run")
     ap.add_argument("--phi-b", type=float, nargs="+", help="basal friction(s) for the critical taper "
                     "lines (default: each run's summary.json phi_b)")
     ap.add_argument("--phi", type=float, help="internal friction (default: the runs')")
-    ap.add_argument("--shortening", type=float, help="taper: use the row nearest this "
-                    "shortening (m; default the last)")
+    ap.add_argument("--shortening", type=float, nargs="+", help="taper: use the row nearest "
+                    "this shortening (m; default the last); panels: one column per shortening")
+    ap.add_argument("--fields", default="markers,eps_p",
+                    help="panels: comma-separated fields (tools/plot_run.py names)")
     ap.add_argument("--include-static", action="store_true",
                     help="calibration: fit also the runs whose layer did not slide")
     ap.add_argument("--dpi", type=int, default=150)
@@ -282,9 +347,17 @@ def main(argv=None):
         if not os.path.isdir(d):
             print("plot_studies.py: %s: not a directory" % d, file=sys.stderr)
             return 2
+    out = args.out or "study_%s.png" % args.kind
+    if args.kind == "panels":
+        labels = ([x.strip() for x in args.labels.split(",")] if args.labels
+                  else [os.path.basename(os.path.abspath(d)) for d in args.run_dirs])
+        if len(labels) != len(args.run_dirs):
+            raise SystemExit("plot_studies.py: --labels needs %d names" % len(args.run_dirs))
+        plot_panels(args.run_dirs, labels, out, args.dpi, args.shortening,
+                    [f.strip() for f in args.fields.split(",")])
+        return 0
     runs = load(args.run_dirs)
     labels = labels_for(runs, args.labels)
-    out = args.out or "study_%s.png" % args.kind
     if args.kind == "slope":
         plot_slope(runs, labels, out, args.dpi, args.phi_b, args.phi)
     elif args.kind == "thrusts":
@@ -292,7 +365,8 @@ def main(argv=None):
     elif args.kind == "calibration":
         plot_calibration(runs, labels, out, args.dpi, args.include_static)
     else:
-        plot_taper(runs, labels, out, args.dpi, args.phi_b, args.shortening)
+        plot_taper(runs, labels, out, args.dpi, args.phi_b,
+                   args.shortening[0] if args.shortening else None)
     return 0
 
 

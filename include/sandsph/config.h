@@ -102,6 +102,8 @@ struct sph_config {
   /* [gravity] */
   double gravity;              /* m/s^2, magnitude */
   double gravity_tilt;         /* deg: décollement dip beta, rotates g */
+  double gravity_tilt_rate;    /* deg/s during the push stage */
+  double gravity_tilt_max;     /* deg: bound on |tilt| */
 
   /* [time] */
   double cfl;                  /* dt = cfl h / (c_p + |v|max) */

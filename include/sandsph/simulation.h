@@ -105,6 +105,8 @@ struct sph_sim {
 
 /* Builds the particles of the scene and the decomposition. Input errors
  * are reported as file:line and make it return non-zero on every rank. */
+/* Gravity at push time t: [gravity] tilt, turned by tilt_rate. */
+void simulation_set_gravity(struct sph_sim *s, double t);
 int simulation_init(struct sph_sim *s, const struct sph_config *cfg,
                     MPI_Comm comm, int quiet);
 void simulation_free(struct sph_sim *s);

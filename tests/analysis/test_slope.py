@@ -4,7 +4,8 @@ wedges of particles on a lattice: the robust slope of a single wedge of
 1.25 mm with a 15 cm one, two lattice phases), a protruding thrust
 sheet (a bump 2-3 spacings high, 1.5-2 cm long, at three places on the
 flank) changes it by less than 1 deg, the tilt correction, the toe, and a
-doubly vergent wedge (prowedge and retrowedge) within 0.3 deg."""
+doubly vergent wedge (prowedge and retrowedge) within 0.3 deg; the
+tilting-table basal friction on a synthetic ramp within 0.05 deg."""
 import time
 
 import numpy as np
@@ -62,5 +63,20 @@ rep.check(len(xs) > 10 and abs(sa.fit_slope_deg(np.array([0.0, 1.0]), np.array([
           "surface_profile / fit_slope_deg unchanged")
 a, b, w = sa.robust_line(np.arange(20.0), 2 * np.arange(20.0) + np.r_[np.zeros(15), 50 * np.ones(5)])
 rep.check(abs(a - 2) < 1e-9 and w[-5:].sum() == 0, "robust_line rejects 25 %% outliers (slope %.6f)" % a)
+# tilting table: T/N follows tan(alpha) to the strength, stays there while
+# the base is loaded, then the flow sheds its stress; wave noise of 1.2 deg
+# on a few static snapshots must not be taken for the onset
+rng = np.random.default_rng(3)
+alpha = np.arange(0.0, 48.0, 0.2)
+lim = 27.8
+ang = np.minimum(alpha, lim) + np.where(rng.random(len(alpha)) < 0.05, rng.choice([-1.2, 1.2], len(alpha)), 0.0)
+n_ref = 500.0 * np.cos(np.radians(alpha))
+N = n_ref * np.where(alpha > lim + 5, np.exp(-(alpha - lim - 5) / 1.5), 1.0)
+T = N * np.tan(np.radians(ang))
+fb, onset, n = sa.tilt_ramp_friction(alpha, N, T, n_ref)
+rep.check(abs(fb - lim) < 0.05 and lim + 1.0 <= onset <= lim + 1.4 and n >= 15,
+          "tilting table: limit %.3f deg (true %g), onset at alpha %.2f, %d sliding snapshots" % (fb, lim, onset, n))
+fb, onset, n = sa.tilt_ramp_friction(alpha[alpha < 20], N[alpha < 20], T[alpha < 20], n_ref[alpha < 20])
+rep.check(np.isnan(fb) and n == 0, "tilting table: a layer that never slid has no phi_b (%s)" % fb)
 print("slope: %.1f s" % (time.time() - t0))
 rep.finish()

@@ -4,6 +4,7 @@ foreach t : [
     ['elastic-layer', 'check_elastic_layer.py', []],
     ['heap', 'check_heap.py', []],
     ['stable-wedge', 'check_stable_wedge.py', []],
+    ['tilting-table', 'check_tilting_table.py', []],
     ['determinism', 'check_determinism.py', []],
   ]
   test('physics-' + t[0], python3,

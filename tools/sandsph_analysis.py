@@ -310,6 +310,39 @@ def _fit_flank(xs, ts, j, k, lo, hi, spacing, y_ref):
     return ang, n, toe_fit
 
 
+def _fit_flank_by_height(xs, ts, j, k, lo, hi, spacing, y_ref):
+    """Flank fit of a doubly vergent wedge: the robust line (surface_line)
+    through the envelope bins between the toe bin j and the crest bin k
+    whose height above y_ref lies in [lo H, hi H], H the crest height. A
+    window in height, not in x, keeps a broad flat crest and the part of
+    a flank cut off by a backstop out of the fit. Returns (angle, positive
+    rising towards the crest; n; toe_fit_x where the line meets y_ref)."""
+    a0, b0 = (j, k) if j <= k else (k, j)
+    H = ts[k] - y_ref
+    w = np.zeros(len(xs), bool)
+    w[a0:b0 + 1] = True
+    w &= (ts - y_ref >= lo * H) & (ts - y_ref <= hi * H)
+    n = int(np.count_nonzero(w))
+    if n < 3 or np.ptp(xs[w]) < 2 * spacing:
+        return float("nan"), n, float(xs[j])
+    a, b, _ = surface_line(xs[w], ts[w], spacing)
+    # second pass in x between where that line crosses lo H and hi H:
+    # selecting lattice bins by height biases the ends of the window
+    if np.isfinite(a) and abs(a) > 1e-12:
+        xa, xb = sorted(((y_ref + lo * H - b) / a, (y_ref + hi * H - b) / a))
+        w2 = np.zeros(len(xs), bool)
+        w2[a0:b0 + 1] = True
+        w2 &= (xs >= xa) & (xs <= xb)
+        if np.count_nonzero(w2) >= 3 and np.ptp(xs[w2]) >= 2 * spacing:
+            a2, b2, _ = surface_line(xs[w2], ts[w2], spacing)
+            if np.isfinite(a2):
+                a, b, n = a2, b2, int(np.count_nonzero(w2))
+    ang = float(np.degrees(np.arctan(a)))
+    if k < j:
+        ang = -ang
+    return ang, n, _toe_on_line(a, b, y_ref, xs[j])
+
+
 def single_wedge(x, y, spacing, y_ref, x_wall, tilt=0.0, lo=0.2, hi=0.8, threshold=None,
                  start_zone=5):
     """Slope of a single wedge rising towards a backstop at x_wall (the soil
@@ -364,8 +397,9 @@ def doubly_vergent(x, y, spacing, y_ref, x_min=None, x_max=None, tilt=0.0, lo=0.
     Each toe is found as in single_wedge, walking from the crest while the
     top stays `threshold` (default 2 spacings) above y_ref (the retro walk
     also ends at the last bin before x_max: retro_reached_end); each slope
-    is the two-pass robust fit of single_wedge over [lo, hi] of its flank
-    (crest to toe). Angles are positive for a flank rising towards the
+    is the robust line through the bins of its flank (toe to crest) whose
+    height lies in [lo, hi] of the crest height (_fit_flank_by_height: a
+    broad crest and a flank cut off by the backstop stay out of it). Angles are positive for a flank rising towards the
     crest: taper_p, taper_r relative to the base (simulation frame),
     alpha_p = taper_p - tilt, alpha_r = taper_r + tilt relative to the
     horizontal (push_direction = -1). Also toe_p_x, toe_r_x (threshold
@@ -393,8 +427,8 @@ def doubly_vergent(x, y, spacing, y_ref, x_min=None, x_max=None, tilt=0.0, lo=0.
     pro, retro = (-1, +1) if push_direction < 0 else (+1, -1)
     jp, _ = _toe_from(xs, ts, k, y_ref + thr, pro, spacing)
     jr, dropped = _toe_from(xs, ts, k, y_ref + thr, retro, spacing)
-    ap, nfp, tpf = _fit_flank(xs, ts, jp, k, lo, hi, spacing, y_ref)
-    ar, nfr, trf = _fit_flank(xs, ts, jr, k, lo, hi, spacing, y_ref)
+    ap, nfp, tpf = _fit_flank_by_height(xs, ts, jp, k, lo, hi, spacing, y_ref)
+    ar, nfr, trf = _fit_flank_by_height(xs, ts, jr, k, lo, hi, spacing, y_ref)
     sgn = 1.0 if push_direction < 0 else -1.0
     out.update(taper_p=ap, taper_r=ar, alpha_p=ap - sgn * tilt, alpha_r=ar + sgn * tilt,
                toe_p_x=float(xs[jp]), toe_r_x=float(xs[jr]), toe_p_fit_x=tpf, toe_r_fit_x=trf,

@@ -57,6 +57,20 @@ for d in (0.0025, 0.00125):
         rep.check(abs(r["alpha_p"] - ap) <= 0.3 and abs(r["alpha_r"] - arr) <= 0.3,
                   "doubly vergent, spacing %g mm: alpha_p %.3f (%g), alpha_r %.3f (%g), crest x %.3f, height %.4f"
                   % (1e3 * d, r["alpha_p"], ap, r["alpha_r"], arr, r["crest_x"], r["height"]))
+# a broad flat crest (a pop-up top 11 cm wide) and a retro flank cut off by
+# the backstop 2 cm above the layer top, the double S-point at 30 cm
+for d in (0.0025, 0.00125):
+    X, Y = synth.lattice(0.0075, 0.4075, 0.0075, 0.2, d)
+    y0, H, ap, arr, c0, c1 = 0.0425, 0.05, 20.0, 31.0, 0.25, 0.36
+    top = np.minimum.reduce([y0 + H - (c0 - X) * np.tan(np.radians(ap)), np.full_like(X, y0 + H),
+                             y0 + H - (X - c1) * np.tan(np.radians(arr))])
+    keep = Y < np.maximum(top, y0)
+    r = sa.doubly_vergent(X[keep], Y[keep], d, y0, x_max=0.4075)
+    rep.check(abs(r["alpha_p"] - ap) <= 0.5 and abs(r["alpha_r"] - arr) <= 0.5 and r["retro_reached_end"],
+              "flat crest 11 cm wide, retro flank cut by the backstop at %.1f cm, spacing %g mm: "
+              "alpha_p %.3f (%g), alpha_r %.3f (%g) within 0.5 deg"
+              % (100 * (y0 + H - (0.4075 - c1) * np.tan(np.radians(arr)) - y0), 1e3 * d,
+                 r["alpha_p"], ap, r["alpha_r"], arr))
 # the original helpers still work
 xs, ts = sa.surface_profile(x, y, d)
 rep.check(len(xs) > 10 and abs(sa.fit_slope_deg(np.array([0.0, 1.0]), np.array([0.0, 1.0])) - 45) < 1e-9,

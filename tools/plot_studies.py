@@ -167,7 +167,8 @@ def plot_thrusts(runs, labels, out, dpi):
 def calibration_fit(runs, include_static=False):
     """{alpha: (k, phis, phibs, static flags)} and the overall k of
     phi_b = k phi through the origin (least squares: k = sum(phi phi_b) /
-    sum(phi^2)) over the runs that slide (all with include_static)."""
+    sum(phi^2)) over the fixed-slope runs that slide (all with
+    include_static); tilting-table runs have their own k only."""
     groups = {}
     for d, s, rows, _ in runs:
         # fixed slopes group by alpha; tilting-table runs form their own group
@@ -182,8 +183,9 @@ def calibration_fit(runs, include_static=False):
         use = np.isfinite(p) & np.isfinite(b) & (include_static | ~st)
         k = float((p[use] * b[use]).sum() / (p[use] ** 2).sum()) if use.any() else float("nan")
         res[a] = (k, p, b, st)
-        allp.extend(p[use])
-        allb.extend(b[use])
+        if not isinstance(a, str):  # the paper's fit: its fixed slopes together
+            allp.extend(p[use])
+            allb.extend(b[use])
     allp, allb = np.array(allp), np.array(allb)
     kall = float((allp * allb).sum() / (allp ** 2).sum()) if len(allp) else float("nan")
     return res, kall
@@ -219,20 +221,20 @@ def plot_calibration(runs, labels, out, dpi, include_static=False):
         for pp, bb in zip(p, b):
             print("calibration: %s: phi = %g: phi_b = %.2f" % (a, pp, bb))
         print("calibration: %s: phi_b = %.4f phi (%d runs)" % (a, k, len(p)))
+    xx = np.array([0, pmax * 1.1])
     if np.isfinite(kall):
-        xx = np.array([0, pmax * 1.1])
-        ax.plot(xx, kall * xx, "k--", lw=1, label=r"all: $\phi_b$ = %.3f $\phi$" % kall)
-        ax.plot(xx, 0.79 * xx, ":", color="0.5", lw=1, label=r"paper: $\phi_b$ = 0.79 $\phi$")
-        ff = np.linspace(0.0, min(pmax * 1.1, 89.0), 100)
-        ax.plot(ff, steady_shear_phi_b(ff), "-.", color="0.3", lw=1,
-                label=r"DP plane-strain match, $\psi$ = 0, steady simple shear")
-    print("calibration: all: phi_b = %.4f phi" % kall)
+        ax.plot(xx, kall * xx, "k--", lw=1, label=r"fixed slopes together: $\phi_b$ = %.3f $\phi$" % kall)
+    ax.plot(xx, 0.79 * xx, ":", color="0.5", lw=1, label=r"paper: $\phi_b$ = 0.79 $\phi$")
+    ff = np.linspace(0.0, min(pmax * 1.1, 89.0), 100)
+    ax.plot(ff, steady_shear_phi_b(ff), "-.", color="0.3", lw=1,
+            label=r"DP plane-strain match, $\psi$ = 0, steady simple shear")
+    print("calibration: fixed slopes together: phi_b = %.4f phi" % kall)
     ax.set_xlim(0, pmax * 1.1)
     ax.set_ylim(0, pmax * 1.1)
     ax.set_xlabel(r"internal friction angle $\phi$ (deg)")
     ax.set_ylabel(r"basal friction angle $\phi_b$ (deg)")
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=7, loc="lower right")
     return _save(fig, out, dpi), kall
 
 

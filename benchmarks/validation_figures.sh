@@ -46,9 +46,9 @@ if have taper_sand_b-5 taper_sand_b0 taper_sand_b5 taper_sand_b10 taper_sand_b15
       runs/taper_sand_b10 runs/taper_sand_b15 runs/taper_sand_b20 $extra --phi-b 25.3 10 \
       --out "$fig/taper_sand_quick.png"
 fi
-cal=$(ls -d runs/slope_a30_phi* runs/slope_a60_phi* runs/slope_ramp_phi* 2>/dev/null)
+cal=$(ls -d runs/slope_a30_phi*/ runs/slope_a60_phi*/ runs/slope_ramp_phi*/ 2>/dev/null)
 [ -n "$cal" ] && $py tools/plot_studies.py calibration $cal --out "$fig/calibration_quick.png"
-cal0=$(ls -d runs/slope_ramp_c0_phi* 2>/dev/null)
+cal0=$(ls -d runs/slope_ramp_c0_phi*/ 2>/dev/null)
 [ -n "$cal0" ] && $py tools/plot_studies.py calibration $cal0 --out "$fig/calibration_c0_quick.png"
 if have shortening_quick shortening_psi5 shortening_psi11; then
   $py tools/plot_studies.py panels runs/shortening_quick runs/shortening_psi5 runs/shortening_psi11 \

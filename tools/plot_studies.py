@@ -24,6 +24,9 @@ analysis.csv is analysed first (tools/analyze_run.py). Needs no display.
         [--fields markers,eps_p]
         particle fields side by side: a row per run, a column per field
         and shortening (Figs. 16, 17, 19, 20)
+    tools/plot_studies.py table RUN_DIR... [--shortening M] [--window 0.02]
+        a markdown table of the slopes (mean and std over the last
+        `window` of shortening; Tables 2, 3); prints, writes no file
 
 Common options: --out FILE.png (default: study_<kind>.png in the current
 directory), --labels A,B,... (legend names; default the run names),
@@ -328,9 +331,40 @@ def plot_panels(run_dirs, labels, out, dpi, shortenings, fields, palette=2):
     return _save(fig, out, dpi)
 
 
+def slope_table(runs, labels, shortening=None, window=0.02):
+    """Markdown table of the slopes at a shortening (default: each run's
+    last), as the mean and standard deviation over the snapshots within
+    `window` (m) below it (one snapshot is noisy: a retro flank is a few
+    surface bins long at the quick spacing). Returns the rows."""
+    out = []
+    print("| run | shortening (cm) | n | alpha or alpha_p (deg) | alpha_r (deg) | height (cm) |")
+    print("|---|---|---|---|---|---|")
+    for (d, s, rows, _), name in zip(runs, labels):
+        sh = _col(rows, "shortening")
+        if not len(sh):
+            continue
+        end = float(np.nanmax(sh)) if shortening is None else shortening
+        sel = (sh <= end + 1e-4) & (sh >= end - window - 1e-4)
+        double = s.get("mode") == "double"
+        a = _col(rows, "alpha_p" if double else "alpha")[sel]
+        ar = _col(rows, "alpha_r")[sel] if double else np.array([np.nan])
+        h = _col(rows, "height")[sel]
+
+        def ms(v):
+            v = v[np.isfinite(v)]
+            return (float(v.mean()), float(v.std())) if len(v) else (np.nan, np.nan)
+        r = dict(name=name, shortening=end, n=int(sel.sum()), alpha=ms(a), alpha_r=ms(ar),
+                 height=ms(h))
+        out.append(r)
+        fmt = lambda m: "%.1f ± %.1f" % m if np.isfinite(m[0]) else "–"  # noqa: E731
+        print("| %s | %.1f | %d | %s | %s | %.1f |" % (name, 100 * end, r["n"], fmt(r["alpha"]),
+                                                     fmt(r["alpha_r"]), 100 * r["height"][0]))
+    return out
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("kind", choices=("slope", "thrusts", "calibration", "taper", "panels"))
+    ap.add_argument("kind", choices=("slope", "thrusts", "calibration", "taper", "panels", "table"))
     ap.add_argument("run_dirs", nargs="+")
     ap.add_argument("--out", help="PNG path (default study_<kind>.png)")
     ap.add_argument("--labels", help="comma-separated legend names, one per run")
@@ -343,6 +377,8 @@ def main(argv=None):
                     help="panels: comma-separated fields (tools/plot_run.py names)")
     ap.add_argument("--include-static", action="store_true",
                     help="calibration: fit also the runs whose layer did not slide")
+    ap.add_argument("--window", type=float, default=0.02,
+                    help="table: average the slopes over this much shortening (m) up to it")
     ap.add_argument("--dpi", type=int, default=150)
     args = ap.parse_args(argv)
     for d in args.run_dirs:
@@ -360,6 +396,9 @@ def main(argv=None):
         return 0
     runs = load(args.run_dirs)
     labels = labels_for(runs, args.labels)
+    if args.kind == "table":
+        slope_table(runs, labels, args.shortening[0] if args.shortening else None, args.window)
+        return 0
     if args.kind == "slope":
         plot_slope(runs, labels, out, args.dpi, args.phi_b, args.phi)
     elif args.kind == "thrusts":

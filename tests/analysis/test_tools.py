@@ -175,6 +175,15 @@ r = subprocess.run([sys.executable, os.path.join(synth.ROOT, "tools", "plot_stud
                     "--out", figs + "cli.png", "--phi-b", "25.3", "10"],
                    stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
 rep.check(r.returncode == 0 and os.path.getsize(figs + "cli.png") > 5000, "plot_studies.py slope CLI: %s" % r.stdout.strip())
+outp = ps.plot_panels([run_a, run_b], ["single", "double"], figs + "panels.png", 60, [0.05, 0.1],
+                      ["markers", "eps_p"])
+rep.check(os.path.getsize(outp) > 5000, "plot_studies panels: 2 runs x 2 fields x 2 shortenings written")
+tab = ps.slope_table(ps.load([run_b]), ["double"], 0.15, 0.06)
+t0 = tab[0]
+rep.check(t0["n"] == 2 and abs(t0["alpha"][0] - (22.0 + 19.0) / 2) < 0.3
+          and abs(t0["alpha_r"][0] - (30.0 + 29.5) / 2) < 0.3,
+          "plot_studies table: mean of the snapshots in the window (n %d, alpha_p %.2f, alpha_r %.2f)"
+          % (t0["n"], t0["alpha"][0], t0["alpha_r"][0]))
 if rep.failed == 0 and not os.environ.get("SANDSPH_KEEP_TMP"):
     shutil.rmtree(tmp)
 else:

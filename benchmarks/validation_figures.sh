@@ -37,7 +37,7 @@ if have spoint_long_quick; then
   runs="runs/spoint_long_quick"
   [ -d runs/spoint_long_weak_quick ] && field spoint_long_weak_quick spoint_long_weak_quick markers 30 &&
     runs="$runs runs/spoint_long_weak_quick"
-  $py tools/plot_studies.py slope $runs --out "$fig/spoint_long_quick_slopes.png"
+  $py tools/plot_studies.py slope $runs --phi-b 25.3 10 --out "$fig/spoint_long_quick_slopes.png"
 fi
 if have taper_sand_b-5 taper_sand_b0 taper_sand_b5 taper_sand_b10 taper_sand_b15 taper_sand_b20; then
   extra=""

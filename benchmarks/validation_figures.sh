@@ -25,6 +25,7 @@ if have shortening_quick; then
   $py tools/plot_run.py runs/shortening_quick --shortening 0 --fields markers --out "$tmp/s" >/dev/null &&
     cp "$tmp/s/series.png" "$fig/shortening_quick_series.png"
   $py tools/plot_studies.py slope runs/shortening_quick --out "$fig/shortening_quick_slope.png"
+  $py tools/plot_studies.py thrusts runs/shortening_quick --out "$fig/shortening_quick_thrusts.png"
 fi
 if have spoint_quick; then
   field spoint_quick spoint_quick markers 10

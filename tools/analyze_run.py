@@ -385,7 +385,13 @@ def analyze(run_dir, mode="auto", field="rate", lo=0.2, hi=0.8, threshold=None, 
         # first steps of the ramp carry elastic transients only)
         if stage == 1 and sh >= 0.5 * d and inside.sum() > 10:
             surf = sa.envelope(x[inside], y[inside], d)
-            bands = sa.detect_bands(x[inside], y[inside], act[inside], d, surface=surf, **bopt)
+            # the corner at the foot of the pusher and the rows sliding on
+            # the base carry the largest plastic rates of a run; they are
+            # not thrusts and would set the activity threshold far above
+            # the bands (docs/analysis.md)
+            quiet_zone = (y < base_top + 2.0 * d) | (np.abs(x - wall_x) < 3.0 * d)
+            act_b = np.where(quiet_zone, 0.0, act)
+            bands = sa.detect_bands(x[inside], y[inside], act_b[inside], d, surface=surf, **bopt)
             for b in bands:
                 if b["reaches_surface"]:
                     nf += b["vergence"] == "forward"

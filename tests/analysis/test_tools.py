@@ -88,6 +88,33 @@ rep.check([(t["vergence"], t["shortening"]) for t in si["thrusts"]] ==
           "--field increment (plastic_strain growth between snapshots) finds the same thrusts")
 ar.analyze(run_a, quiet=True)
 
+# ---- A2: the same with the hot spots of a real run: the corner at the foot
+# of the pusher and the rows sliding on the base, 20x and 8x the bands'
+# activity; the thrusts must still be found (analyze_run's quiet zone)
+import h5py  # noqa: E402
+run_a2 = os.path.join(tmp, "single_hot")
+shutil.copytree(run_a, run_a2)
+for name in sorted(os.listdir(run_a2)):
+    if name.startswith("snap_"):
+        with h5py.File(os.path.join(run_a2, name), "r+") as f:
+            pos = f["position"][...]
+            sh = float(f.attrs["shortening"])
+            pr = f["plastic_rate"][...]
+            pr[pos[:, 1] < B + 1.5 * D] = 8.0
+            pr[(np.abs(pos[:, 0] - (WALL0 - sh)) < 2.5 * D) & (pos[:, 1] < B + 4 * D)] = 20.0
+            f["plastic_rate"][...] = pr
+for fn in ("analysis.csv", "thrusts.csv", "summary.json"):
+    if os.path.exists(os.path.join(run_a2, fn)):
+        os.remove(os.path.join(run_a2, fn))
+ar.analyze(run_a2, quiet=True)
+th2 = ar.read_csv(os.path.join(run_a2, "thrusts.csv"))
+th1 = ar.read_csv(os.path.join(run_a, "thrusts.csv"))
+rep.check([(t["vergence"], round(t["shortening"], 4)) for t in th2]
+          == [(t["vergence"], round(t["shortening"], 4)) for t in th1]
+          and all(abs(a["dip_top"] - b["dip_top"]) < 1.0 for a, b in zip(th1, th2)),
+          "a hot pusher corner and basal rows (20x, 8x the bands) hide no thrust: %s"
+          % [(t["vergence"], round(t["shortening"], 3), round(t["dip_top"], 1)) for t in th2])
+
 # ---- B: doubly vergent
 cfg = synth.scene_text("spoint_long_quick.ini")
 run_b = synth.make_run(os.path.join(tmp, "double"), cfg)

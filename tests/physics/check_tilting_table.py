@@ -11,7 +11,9 @@ so tan(phi_b) = alpha_phi / sqrt(2) = sqrt(3) tan(phi) / sqrt(3 + 4 tan^2
 phi) = 26.87 deg (measured: 26.87). The no-slip Adami base has no
 friction of its own: the layer fails in the soil next to it. With the
 Table 1 cohesion (10 Pa) the limit rises by about c/N (docs/results.md).
-The paper's 0.79 phi = 25.3 deg is not what this boundary gives."""
+The paper's 0.79 phi = 25.3 deg is not what this boundary gives.
+A restart from a checkpoint in the middle of the ramp must end
+bit-identical to the uninterrupted run (the tilt follows the push time)."""
 import math
 import sys
 
@@ -54,5 +56,18 @@ lim = math.degrees(math.atan(math.sqrt(3.0) * t / math.sqrt(3.0 + 4.0 * t * t)))
 rep.check(np.isfinite(fb) and n >= 5 and abs(fb - lim) < 0.5,
           "limit basal friction %.2f deg (%d sliding snapshots from alpha = %.2f) within 0.5 deg of %.2f"
           % (fb, n, onset, lim))
+# a restart in the middle of the ramp continues it: bit-identical end state
+import shutil  # noqa: E402
+ck = scenelib.run(exe, scene, sets=["checkpoint.every_steps=15000", "checkpoint.keep=10"])
+cont = ck + "-restart"
+shutil.copytree(ck, cont)
+first_ck = sorted(scenelib.glob.glob(scenelib.os.path.join(cont, "checkpoints", "ckpt_*.h5")))[0]
+scenelib.run(exe, scene, out=cont, extra=["--restart", first_ck],
+             sets=["checkpoint.every_steps=15000", "checkpoint.keep=10"])
+a, c = scenelib.load(scenelib.snapshots(out)[-1]), scenelib.load(scenelib.snapshots(cont)[-1])
+same = all(np.array_equal(a[k], c[k]) for k in ("position", "velocity", "stress"))
+rep.check(same and a["attrs"]["time"] == c["attrs"]["time"],
+          "restart from %s, in the middle of the ramp, ends bit-identical to the uninterrupted run"
+          % scenelib.os.path.basename(first_ck))
 rep.check(vx[-1] > 0.02, "the layer slides down the slope at the end: mean v_x %.3f m/s (> 0.02)" % vx[-1])
 rep.finish()

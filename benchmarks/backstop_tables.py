@@ -1,0 +1,85 @@
+#!/usr/bin/python3
+"""Our prowedge and retrowedge slopes after 30 cm of indentation next to
+the paper's Tables 2 (phi_b = 25.3, sand base) and 3 (phi = 10 weak
+base), from the quick runs in runs/ (benchmarks/validation_quick.sh
+backstop spoint_long spoint_long_weak). Slopes: mean and standard
+deviation over the snapshots of the last 2 cm (tools/plot_studies.py
+table); a run that is missing is listed as not run. Prints markdown.
+
+  benchmarks/backstop_tables.py [RUNS_DIR]
+"""
+import os
+import sys
+
+import numpy as np
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+import analyze_run as ar  # noqa: E402
+
+# (alpha_p, alpha_r) after 30 cm: the paper's Tables 2 and 3
+PAPER = {
+    "": {"spoint": (18.9, 29.5), (1, 15): (20.1, 29.6), (1, 30): (22.0, 31.4), (1, 75): (28.3, 31.9),
+         (2, 15): (26.7, 31.5), (2, 30): (27.0, 30.5), (2, 75): (28.0, 31.2),
+         (3, 15): (25.6, 30.2), (3, 30): (26.0, 31.0), (3, 75): (29.0, 31.5)},
+    "_weak": {"spoint": (6.8, 26.8), (1, 15): (7.5, 28.0), (1, 30): (8.3, 28.0), (1, 75): (8.5, 29.0),
+              (2, 15): (9.0, 30.2), (2, 30): (8.8, 29.7), (2, 75): (10.5, 30.4),
+              (3, 15): (8.2, 30.0), (3, 30): (10.0, 30.5), (3, 75): (10.8, 30.6)},
+}
+TYPES = {1: "I", 2: "II", 3: "III"}
+
+
+def measured(run_dir, end=0.30, window=0.02):
+    """(mean, std) of alpha_p and alpha_r over [end - window, end], wall s."""
+    _, rows, _ = ar.load_results(run_dir)
+    sh = np.array([r["shortening"] for r in rows], float)
+    if not len(sh) or sh.max() < end - 1e-3:
+        return None
+    sel = (sh <= end + 1e-4) & (sh >= end - window - 1e-4)
+    out = []
+    for k in ("alpha_p", "alpha_r"):
+        v = np.array([r[k] for r in rows], float)[sel]
+        v = v[np.isfinite(v)]
+        out.append((float(v.mean()), float(v.std())) if len(v) else (np.nan, np.nan))
+    wall = np.nan
+    tj = os.path.join(run_dir, "timings.json")
+    if os.path.exists(tj):
+        import json
+        with open(tj) as fh:
+            wall = json.load(fh).get("wall_s", np.nan)
+    return out[0], out[1], wall
+
+
+def main():
+    runs = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "runs")
+    for base, title in (("", "sand base, phi_b = 25.3 (paper Table 2)"),
+                        ("_weak", "phi = 10 weak base (paper Table 3)")):
+        print("\n%s\n" % title)
+        print("| indenter | alpha_p ours | alpha_p paper | alpha_r ours | alpha_r paper | push wall time |")
+        print("|---|---|---|---|---|---|")
+        keys = ["spoint"] + [(t, a) for t in (1, 2, 3) for a in (15, 30, 75)]
+        dp, dr = [], []
+        for key in keys:
+            if key == "spoint":
+                name, label = "spoint_long%s_quick" % base, "S-point (double length)"
+            else:
+                name = "backstop_type%d_%d%s_quick" % (key[0], key[1], base)
+                label = "type %s, %d deg" % (TYPES[key[0]], key[1])
+            pp, pr = PAPER[base][key]
+            d = os.path.join(runs, name)
+            m = measured(d) if os.path.isdir(d) else None
+            if m is None:
+                print("| %s | not run | %.1f | not run | %.1f | |" % (label, pp, pr))
+                continue
+            (ap, sp), (arr, sr_), wall = m
+            dp.append(ap - pp)
+            dr.append(arr - pr)
+            print("| %s | %.1f ± %.1f | %.1f | %.1f ± %.1f | %.1f | %.0f s |"
+                  % (label, ap, sp, pp, arr, sr_, pr, wall))
+        if dp:
+            print("\nmean difference ours - paper over %d runs: alpha_p %+.1f deg, alpha_r %+.1f deg"
+                  % (len(dp), np.mean(dp), np.mean(dr)))
+
+
+if __name__ == "__main__":
+    main()

@@ -14,7 +14,7 @@ run() { # name scene args...
   echo "$name: $(( $(date +%s) - t0 )) s wall"
   /usr/bin/python3 tools/analyze_run.py "runs/$name" --quiet || true
 }
-what=${1:-all}   # or one section: stable_wedge shortening spoint calibration tilting tilting_c0 taper taper_weak spoint_long spoint_long_weak appendix backstop
+what=${1:-all}   # or one section: stable_wedge shortening spoint calibration tilting tilting_c0 taper taper_weak taper_weak_long spoint_long spoint_long_weak appendix backstop
 if [ "$what" = all ] || [ "$what" = stable_wedge ]; then
   for v in 0.02 0.01 0.005; do   # paper Fig. 4: rate dependence (quick: E = 0.5 MPa, 2.5 mm)
     run "stable_wedge_v$v" config/stable_wedge_quick.ini --set "wall.mobile.velocity=-$v 0" \
@@ -54,6 +54,11 @@ fi
 if [ "$what" = all ] || [ "$what" = taper_weak ]; then
   for b in -5 5 15 20; do
     run "taper_weak_b$b" config/taper_weak_quick.ini --set "gravity.tilt=$b"
+  done
+fi
+if [ "$what" = all ] || [ "$what" = taper_weak_long ]; then
+  for b in -5 0 5 10 15 20; do   # the weak base in a 70 cm box
+    run "taper_weak_long_b$b" config/taper_weak_long_quick.ini --set "gravity.tilt=$b"
   done
 fi
 if [ "$what" = all ] || [ "$what" = spoint_long ]; then

@@ -68,15 +68,16 @@ if [ "$what" = all ] || [ "$what" = spoint_long ] || [ "$what" = spoint_long_wea
   run spoint_long_weak_quick config/spoint_long_weak_quick.ini
 fi
 if [ "$what" = all ] || [ "$what" = appendix ]; then
-  # paper appendix: dilation and cohesion on the shortening benchmark
-  # (psi = 0, c = 10 Pa is shortening_quick itself)
+  # paper appendix: dilation and cohesion on the shortening benchmark, on
+  # both materials (the microbeads are the sand but for phi); psi = 0,
+  # c = 10 Pa is shortening_quick itself
   for psi in 5 11; do
     run "shortening_psi$psi" config/shortening_quick.ini --set output.snapshot_shortening=0.005 \
-        --set "material.quartz_sand.dilation=$psi"
+        --set "material.quartz_sand.dilation=$psi" --set "material.microbeads.dilation=$psi"
   done
   for c in 50 100; do
     run "shortening_c$c" config/shortening_quick.ini --set output.snapshot_shortening=0.005 \
-        --set "material.quartz_sand.cohesion=$c"
+        --set "material.quartz_sand.cohesion=$c" --set "material.microbeads.cohesion=$c"
   done
 fi
 if [ "$what" = all ] || [ "$what" = backstop ]; then

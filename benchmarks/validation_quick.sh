@@ -7,13 +7,21 @@ cd "$(dirname "$0")/.."
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
 exe=build/src/sandsph
 ranks=${RANKS:-2}   # docs/results.md: 2 ranks x 1 thread on the 2-core VM
-run() { # name scene args...
+run() { # name scene args...; a failed run is reported and the study goes on
   local name=$1 scene=$2; shift 2
-  local t0=$(date +%s)
-  mpiexec -n "${RANKS:-$ranks}" --bind-to none $exe run "$scene" --output "runs/$name" --force --quiet "$@"
+  if [ -n "${SKIP_DONE:-}" ] && [ -f "runs/$name/timings.json" ]; then
+    echo "$name: done before, skipped (SKIP_DONE)"; return 0
+  fi
+  local t0=$(date +%s) rc=0
+  mpiexec -n "${RANKS:-$ranks}" --bind-to none $exe run "$scene" --output "runs/$name" --force --quiet "$@" || rc=$?
+  if [ $rc -ne 0 ]; then
+    echo "$name: FAILED (exit $rc) after $(( $(date +%s) - t0 )) s; its output is in runs/$name"
+    return 0
+  fi
   echo "$name: $(( $(date +%s) - t0 )) s wall"
   /usr/bin/python3 tools/analyze_run.py "runs/$name" --quiet || true
 }
+# SKIP_DONE=1: skip the runs that finished before (runs/NAME/timings.json)
 what=${1:-all}   # or one section: stable_wedge shortening spoint calibration tilting tilting_c0 taper taper_weak taper_weak_long spoint_long spoint_long_weak appendix backstop
 if [ "$what" = all ] || [ "$what" = stable_wedge ]; then
   for v in 0.02 0.01 0.005; do   # paper Fig. 4: rate dependence (quick: E = 0.5 MPa, 2.5 mm)

@@ -21,7 +21,7 @@ analysis.csv is analysed first (tools/analyze_run.py). Needs no display.
         taper alpha + beta vs basal dip beta, with both critical taper
         curves for each phi_b (Fig. 9)
     tools/plot_studies.py panels RUN_DIR... [--shortening M ...]
-        [--fields markers,eps_p]
+        [--fields markers,eps_p] [--xlim X0 X1]
         particle fields side by side: a row per run, a column per field
         and shortening (Figs. 16, 17, 19, 20)
     tools/plot_studies.py table RUN_DIR... [--shortening M] [--window 0.02]
@@ -291,7 +291,7 @@ def plot_taper(runs, labels, out, dpi, phi_bs=None, shortening=None):
     return _save(fig, out, dpi)
 
 
-def plot_panels(run_dirs, labels, out, dpi, shortenings, fields, palette=2):
+def plot_panels(run_dirs, labels, out, dpi, shortenings, fields, palette=2, xlim=None):
     """A grid of particle fields: one row per run, one column per (field,
     shortening); the paper's Figs. 16, 17, 19 and 20. All panels share
     the x range of the soil."""
@@ -316,6 +316,8 @@ def plot_panels(run_dirs, labels, out, dpi, shortenings, fields, palette=2):
             lo = np.minimum(lo, p.min(axis=0) - 2 * spacing)
             hi = np.maximum(hi, p.max(axis=0) + 2 * spacing)
     lo[1] = min(lo[1], 0.0)
+    if xlim:
+        lo[0], hi[0] = xlim
     w = 4.6 * len(cols)
     h = len(run_dirs) * (w / len(cols)) * (hi[1] - lo[1]) / (hi[0] - lo[0]) + 0.6 * len(run_dirs) + 0.5
     fig, axes = plt.subplots(len(run_dirs), len(cols), figsize=(w, max(h, 2.5)), squeeze=False)
@@ -373,6 +375,8 @@ def main(argv=None):
     ap.add_argument("--phi", type=float, help="internal friction (default: the runs')")
     ap.add_argument("--shortening", type=float, nargs="+", help="taper: use the row nearest "
                     "this shortening (m; default the last); panels: one column per shortening")
+    ap.add_argument("--xlim", type=float, nargs=2, metavar=("X0", "X1"),
+                    help="panels: x range (m; default the soil's)")
     ap.add_argument("--fields", default="markers,eps_p",
                     help="panels: comma-separated fields (tools/plot_run.py names)")
     ap.add_argument("--include-static", action="store_true",
@@ -392,7 +396,7 @@ def main(argv=None):
         if len(labels) != len(args.run_dirs):
             raise SystemExit("plot_studies.py: --labels needs %d names" % len(args.run_dirs))
         plot_panels(args.run_dirs, labels, out, args.dpi, args.shortening,
-                    [f.strip() for f in args.fields.split(",")])
+                    [f.strip() for f in args.fields.split(",")], xlim=args.xlim)
         return 0
     runs = load(args.run_dirs)
     labels = labels_for(runs, args.labels)

@@ -30,11 +30,15 @@ TYPES = {1: "I", 2: "II", 3: "III"}
 
 
 def measured(run_dir, end=0.30, window=0.02):
-    """(mean, std) of alpha_p and alpha_r over [end - window, end], wall s."""
+    """(mean, std) of alpha_p and alpha_r over [end - window, end], wall s,
+    and the shortening reached; a run that stopped early (a blow-up) is
+    measured over the last `window` it reached."""
     _, rows, _ = ar.load_results(run_dir)
     sh = np.array([r["shortening"] for r in rows], float)
-    if not len(sh) or sh.max() < end - 1e-3:
+    if not len(sh):
         return None
+    reached = float(sh.max())
+    end = min(end, reached)
     sel = (sh <= end + 1e-4) & (sh >= end - window - 1e-4)
     out = []
     for k in ("alpha_p", "alpha_r"):
@@ -47,7 +51,7 @@ def measured(run_dir, end=0.30, window=0.02):
         import json
         with open(tj) as fh:
             wall = json.load(fh).get("wall_s", np.nan)
-    return out[0], out[1], wall
+    return out[0], out[1], wall, end
 
 
 def main():
@@ -71,14 +75,20 @@ def main():
             if m is None:
                 print("| %s | not run | %.1f | not run | %.1f | |" % (label, pp, pr))
                 continue
-            (ap, sp), (arr, sr_), wall = m
-            dp.append(ap - pp)
-            dr.append(arr - pr)
-            print("| %s | %.1f ± %.1f | %.1f | %.1f ± %.1f | %.1f | %.0f s |"
-                  % (label, ap, sp, pp, arr, sr_, pr, wall))
+            (ap, sp), (arr, sr_), wall, end = m
+            if end < 0.30 - 1e-3:
+                label += " (stopped at %.1f cm, slopes there)" % (100 * end)
+                wtxt = "–"
+            else:
+                dp.append(ap - pp)
+                dr.append(arr - pr)
+                wtxt = "%.0f s" % wall
+            print("| %s | %.1f ± %.1f | %.1f | %.1f ± %.1f | %.1f | %s |"
+                  % (label, ap, sp, pp, arr, sr_, pr, wtxt))
         if dp:
-            print("\nmean difference ours - paper over %d runs: alpha_p %+.1f deg, alpha_r %+.1f deg"
-                  % (len(dp), np.mean(dp), np.mean(dr)))
+            print("\nmean difference ours - paper over the %d runs that reached 30 cm: "
+                  "alpha_p %+.1f deg (std %.1f), alpha_r %+.1f deg (std %.1f)"
+                  % (len(dp), np.mean(dp), np.std(dp), np.mean(dr), np.std(dr)))
 
 
 if __name__ == "__main__":

@@ -13,7 +13,8 @@ friction of its own: the layer fails in the soil next to it. With the
 Table 1 cohesion (10 Pa) the limit rises by about c/N (docs/results.md).
 The paper's 0.79 phi = 25.3 deg is not what this boundary gives.
 A restart from a checkpoint in the middle of the ramp must end
-bit-identical to the uninterrupted run (the tilt follows the push time)."""
+bit-identical to the uninterrupted run (the tilt follows the push time),
+and so must a run on 2 ranks."""
 import math
 import sys
 
@@ -69,5 +70,10 @@ same = all(np.array_equal(a[k], c[k]) for k in ("position", "velocity", "stress"
 rep.check(same and a["attrs"]["time"] == c["attrs"]["time"],
           "restart from %s, in the middle of the ramp, ends bit-identical to the uninterrupted run"
           % scenelib.os.path.basename(first_ck))
+# the turning gravity follows the push time, the same on every rank
+two = scenelib.run(exe, scene, ranks=2)
+b = scenelib.load(scenelib.snapshots(two)[-1])
+rep.check(all(np.array_equal(a[k], b[k]) for k in ("position", "velocity", "stress")),
+          "2 ranks end bit-identical to 1 rank")
 rep.check(vx[-1] > 0.02, "the layer slides down the slope at the end: mean v_x %.3f m/s (> 0.02)" % vx[-1])
 rep.finish()

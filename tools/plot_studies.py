@@ -302,10 +302,12 @@ def plot_panels(run_dirs, labels, out, dpi, shortenings, fields, palette=2, xlim
         snaps = sr.list_snapshots(d)
         if not snaps:
             raise SystemExit("plot_studies.py: %s: no snapshots" % d)
-        row = []
-        for f, sh in cols:
+        row, loaded = [], {}
+        for f, sh in cols:  # several fields share one snapshot: read it once
             sn = snaps[-1] if sh is None else sr.nearest_snapshot(snaps, sh)
-            row.append(sr.load_snapshot(sn.path))
+            if sn.path not in loaded:
+                loaded[sn.path] = sr.load_snapshot(sn.path)
+            row.append(loaded[sn.path])
         picked.append(row)
     lo, hi = np.array([np.inf, np.inf]), np.array([-np.inf, -np.inf])
     spacing = pr.particle_spacing(picked[0][0])

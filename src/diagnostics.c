@@ -68,6 +68,8 @@ void simulation_diagnostics(struct sph_sim *s, struct sph_diagnostics *d) {
   d->time = s->time;
   d->shortening = s->shortening;
   d->dt = s->dt;
+  d->gravity[0] = s->g[0];
+  d->gravity[1] = s->g[1];
   d->kinetic = tot[Q_KE];
   d->w_internal = tot[Q_WI];
   d->w_gravity = tot[Q_WG];

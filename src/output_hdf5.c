@@ -416,9 +416,9 @@ void output_snapshot(struct sph_output *o, const struct sph_particles *p,
   MPI_Allreduce(&nl, &ntot, 1, MPI_LONG_LONG, MPI_SUM, o->comm);
 
   /* attribute values: rank 0's, so every rank writes identical metadata */
-  double dv[2] = {d->time, d->shortening};
+  double dv[4] = {d->time, d->shortening, d->gravity[0], d->gravity[1]};
   long long iv[2] = {d->step, d->stage};
-  MPI_Bcast(dv, 2, MPI_DOUBLE, 0, o->comm);
+  MPI_Bcast(dv, 4, MPI_DOUBLE, 0, o->comm);
   MPI_Bcast(iv, 2, MPI_LONG_LONG, 0, o->comm);
 
   struct sph_output_entry e;
@@ -507,6 +507,10 @@ void output_snapshot(struct sph_output *o, const struct sph_particles *p,
 
   attr_double(file, "time", dv[0], fn);
   attr_double(file, "shortening", dv[1], fn);
+  attr_double(file, "gravity_x", dv[2], fn);
+  attr_double(file, "gravity_y", dv[3], fn);
+  /* the slope angle the analysis needs, from the gravity actually applied */
+  attr_double(file, "gravity_tilt", atan2(dv[2], -dv[3]) * 180.0 / M_PI, fn);
   attr_i64(file, "step", iv[0], fn);
   attr_i32(file, "stage", (int32_t)iv[1], fn);
   attr_i64(file, "n_particles", ntot, fn);

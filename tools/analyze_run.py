@@ -26,7 +26,9 @@ Columns, single/double: snapshot, time, shortening, stage, alpha, taper,
 alpha_p, alpha_r, taper_p, taper_r, toe_x, toe_fit_x, toe_r_x, crest_x,
 crest_y, height, length, wall_x, volume_change (soil volume sum m/rho
 relative to the first snapshot), n_bands_forward, n_bands_backward (bands
-reaching the surface in that snapshot). Single: alpha/taper, toe_x = the
+reaching the surface in that snapshot), ei_angle, ei_area (indenter scenes:
+the effective indenter between this snapshot and the one before, paper
+Fig. 18; docs/analysis.md). Single: alpha/taper, toe_x = the
 wedge toe, length = from the toe to the wall end of the envelope.
 Double: alpha_p/alpha_r (prowedge/retrowedge), toe_x = prowedge toe,
 toe_r_x = retrowedge toe, length = toe to toe. alpha* are relative to
@@ -52,7 +54,7 @@ NAN = float("nan")
 WEDGE_COLUMNS = ("snapshot", "time", "shortening", "stage", "alpha", "taper", "alpha_p",
                  "alpha_r", "taper_p", "taper_r", "toe_x", "toe_fit_x", "toe_r_x", "crest_x",
                  "crest_y", "height", "length", "wall_x", "volume_change", "n_bands_forward",
-                 "n_bands_backward")
+                 "n_bands_backward", "ei_angle", "ei_area")
 SLOPE_COLUMNS = ("snapshot", "time", "stage", "alpha", "phi_b", "N", "T", "n_base", "vx_mean")
 THRUST_COLUMNS = ("id", "vergence", "order", "shortening", "dip_top", "dip", "dip_top_horizontal",
                   "x_top", "y_top", "x_bottom", "y_bottom", "length", "n", "n_seen",
@@ -110,6 +112,10 @@ def scene_info(cfg):
                           velocity=vel, mobile=any(abs(v) > 0 for v in vel)))
     info["walls"] = walls
     mobile = [w for w in walls if w["mobile"]]
+    # a rigid indenter: moving segment walls; its top is their highest point
+    seg_y = [v for w in mobile if w["shape"] == "segment" and len(w["segment"]) == 4
+             for v in (w["segment"][1], w["segment"][3])]
+    info["indenter_top"] = max(seg_y) if seg_y else None
     info["n_mobile"] = len(mobile)
     boxes = [w for w in mobile if w["shape"] == "box" and len(w["box"]) == 4]
     pusher = max(boxes, key=lambda w: w["box"][3] - w["box"][2]) if boxes else None
@@ -129,7 +135,8 @@ def scene_info(cfg):
 
 def tilt_at(info, t):
     """Slope angle (deg) at push time t: [gravity] tilt + tilt_rate t,
-    bounded by tilt_max (src/simulation.c)."""
+    bounded by tilt_max (src/simulation.c); only for snapshots older than
+    the gravity_tilt attribute, which gives the angle applied."""
     a = info["tilt"] + info["tilt_rate"] * t
     if info["tilt_rate"] != 0 and abs(a) > info["tilt_max"]:
         a = math.copysign(info["tilt_max"], a)
@@ -285,7 +292,8 @@ def analyze(run_dir, mode="auto", field="rate", lo=0.2, hi=0.8, threshold=None, 
             if stage == 1:
                 prev_t, prev_v = t, vx
             rows.append(dict(snapshot=os.path.basename(sn.path), time=t, stage=stage,
-                             alpha=tilt_at(info, t if stage == 1 else 0.0), phi_b=fb,
+                             alpha=float(s["attrs"]["gravity_tilt"]) if "gravity_tilt" in s["attrs"]
+                             else tilt_at(info, t if stage == 1 else 0.0), phi_b=fb,
                              N=N, T=T, n_base=nb, vx_mean=vx))
         write_csv(os.path.join(run_dir, "analysis.csv"), SLOPE_COLUMNS, rows)
         if info["tilt_rate"] != 0:
@@ -336,6 +344,7 @@ def analyze(run_dir, mode="auto", field="rate", lo=0.2, hi=0.8, threshold=None, 
     rho0 = np.array(info["density"] or [1560.0])
     volume0 = None
     prev_eps = None
+    prev_ei = None   # (shortening, positions sorted by gid) for the effective indenter
     bopt = dict(band_options or {})
     for k, sn in enumerate(snaps):
         s = first if k == 0 else sr.load_snapshot(sn.path)
@@ -398,6 +407,19 @@ def analyze(run_dir, mode="auto", field="rate", lo=0.2, hi=0.8, threshold=None, 
                     nbk += b["vergence"] == "backward"
             tracker.update(sh, bands)
         row.update(n_bands_forward=nf, n_bands_backward=nbk)
+        if info["indenter_top"] is not None and stage == 1:
+            order = np.argsort(s["gid"], kind="stable")
+            pos_all = s["position"][order, :2]
+            if (prev_ei is not None and len(prev_ei[1]) == len(pos_all)
+                    and sh - prev_ei[0] >= 0.25 * d):
+                kind = s["kind"][order]
+                moved = np.hypot(*(pos_all - prev_ei[1]).T)
+                ind = (kind != 0) & (moved > 0.5 * (sh - prev_ei[0]))
+                e = sa.effective_indenter(prev_ei[1], pos_all, kind == 0, ind, d, base_top,
+                                          info["indenter_top"],
+                                          push_direction=info["push_direction"])
+                row.update(ei_angle=e["angle"], ei_area=e["area"])
+            prev_ei = (sh, pos_all)
         rows.append(row)
     write_csv(os.path.join(run_dir, "analysis.csv"), WEDGE_COLUMNS, rows)
     thrusts = []

@@ -11,6 +11,7 @@ struct sph_diagnostics {
   double time;          /* s since the start of pushing (0 in the geostatic stage) */
   double shortening;    /* m, displacement of the mobile wall(s) */
   double dt;            /* s */
+  double gravity[2];    /* m/s^2, the gravity vector now (tilt, tilting table) */
   double kinetic;       /* J/m (plane strain, per unit thickness) */
   double w_internal;    /* W/m, 1/2 int sigma:d dA (eq. 14) */
   double w_gravity;     /* W/m, -int rho g_y v dA (eq. 15) */

@@ -6,6 +6,7 @@ foreach t : [
     ['critical-taper', 'test_critical_taper.py', [], 30],
     ['slope', 'test_slope.py', [], 60],
     ['thrusts', 'test_thrusts.py', [], 60],
+    ['effective-indenter', 'test_effective_indenter.py', [], 60],
     ['tools', 'test_tools.py', [], 60],
     ['scenes', 'test_scenes.py', [sandsph_exe, meson.project_source_root() / 'config'], 180],
   ]

@@ -30,17 +30,23 @@ d, base_top = 0.0025, 0.0075
 tilt0, rate, tmax = 20.0, 40.0, 38.0
 out = scenelib.run(exe, scene)
 alpha, N, T, vx = [], [], [], []
+tilt_err = 0.0
 for path in scenelib.snapshots(out):
     s = scenelib.load(path)
     if int(s["attrs"].get("stage", 1)) != 1:
         continue
     soil = s["kind"] == 0
     _, n, t, _ = sa.basal_friction(s["position"][soil, 1], s["stress"][soil], d, base_top)
-    alpha.append(min(tilt0 + rate * float(s["attrs"]["time"]), tmax))
+    # the tilt applied (snapshot attribute) must be the ramp of the config
+    a = float(s["attrs"]["gravity_tilt"])
+    tilt_err = max(tilt_err, abs(a - min(tilt0 + rate * float(s["attrs"]["time"]), tmax)))
+    alpha.append(a)
     N.append(n)
     T.append(t)
     vx.append(float(s["velocity"][soil, 0].mean()))
 alpha, N, T, vx = map(np.array, (alpha, N, T, vx))
+rep.check(tilt_err < 1e-9, "snapshot gravity_tilt = tilt + tilt_rate t (capped at tilt_max) "
+          "to %.1e deg" % tilt_err)
 ang = np.degrees(np.arctan2(np.abs(T), N))
 static = alpha <= 24.0
 err = ang[static] - alpha[static]

@@ -27,6 +27,27 @@ PAPER = {
               (3, 15): (8.2, 30.0), (3, 30): (10.0, 30.5), (3, 75): (10.8, 30.6)},
 }
 TYPES = {1: "I", 2: "II", 3: "III"}
+# effective-indenter inclinations (paper section 5.2, Fig. 18; sand base,
+# "similar" on the weak base); type I 15 and 30: no angle given
+PAPER_EI = {(1, 15): "above the face", (1, 30): "thin, along the face", (1, 75): "62",
+            (2, 15): "70", (2, 30): "70", (2, 75): "70",
+            (3, 15): "40", (3, 30): "45", (3, 75): "67"}
+
+
+def effective_indenter(run_dir):
+    """Median ei_angle over 2-6 cm and over 2-30 cm of shortening (with
+    its quartiles) and the E.I. area at 10 cm (cm^2)."""
+    _, rows, _ = ar.load_results(run_dir)
+    sh = np.array([r["shortening"] for r in rows], float)
+    a = np.array([r.get("ei_angle", np.nan) for r in rows], float)
+    area = np.array([r.get("ei_area", np.nan) for r in rows], float)
+    out = []
+    for lo, hi in ((0.02, 0.06), (0.02, 0.30)):
+        m = (sh >= lo - 1e-4) & (sh <= hi + 1e-4) & np.isfinite(a)
+        out.append((float(np.median(a[m])), float(np.percentile(a[m], 25)),
+                    float(np.percentile(a[m], 75))) if m.any() else (np.nan,) * 3)
+    k = int(np.argmin(np.abs(sh - 0.10))) if len(sh) else None
+    return out[0], out[1], 1e4 * area[k] if k is not None else np.nan
 
 
 def measured(run_dir, end=0.30, window=0.02):
@@ -89,6 +110,22 @@ def main():
             print("\nmean difference ours - paper over the %d runs that reached 30 cm: "
                   "alpha_p %+.1f deg (std %.1f), alpha_r %+.1f deg (std %.1f)"
                   % (len(dp), np.mean(dp), np.std(dp), np.mean(dr), np.std(dr)))
+    print("\neffective indenter inclination (deg from the base, sediment side; medians over "
+          "the snapshot pairs, [quartiles]; area of its sand at 10 cm)\n")
+    print("| indenter | paper | sand: 2-6 cm | sand: 2-30 cm | sand: area | weak: 2-6 cm | "
+          "weak: 2-30 cm | weak: area |")
+    print("|---|---|---|---|---|---|---|---|")
+    for t in (1, 2, 3):
+        for a in (15, 30, 75):
+            cells = []
+            for base in ("", "_weak"):
+                d = os.path.join(runs, "backstop_type%d_%d%s_quick" % (t, a, base))
+                if not os.path.isdir(d):
+                    cells += ["not run"] * 3
+                    continue
+                early, whole, area = effective_indenter(d)
+                cells += ["%.1f" % early[0], "%.1f [%.1f, %.1f]" % whole, "%.1f cm²" % area]
+            print("| type %s, %d deg | %s | %s |" % (TYPES[t], a, PAPER_EI[(t, a)], " | ".join(cells)))
 
 
 if __name__ == "__main__":

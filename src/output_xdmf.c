@@ -39,10 +39,16 @@ static void write_grid(FILE *f, const struct sph_output_entry *e) {
   if (dot) *dot = '\0';
   fprintf(f, "      <Grid Name=\"%s\" GridType=\"Uniform\">\n", name);
   fprintf(f, "        <Time Value=\"%.17g\"/>\n", e->time);
+  /* one vertex cell per particle: ParaView's Xdmf3 readers make cells only
+   * from an explicit connectivity; gid is a permutation of 0..n-1 (every
+   * particle is in the snapshot), so it serves without another dataset */
   fprintf(f,
           "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%lld\""
-          " NodesPerElement=\"1\"/>\n",
+          " NodesPerElement=\"1\">\n",
           e->n);
+  fprintf(f, "          <DataItem Dimensions=\"%lld\" NumberType=\"Int\" Precision=\"8\""
+             " Format=\"HDF\">%s:/gid</DataItem>\n", e->n, e->file);
+  fprintf(f, "        </Topology>\n");
   const struct sph_output_field *pos = NULL;
   for (int k = 0; k < sph_output_nfields; k++)
     if (strcmp(sph_output_fields[k].name, "position") == 0) pos = &sph_output_fields[k];

@@ -23,7 +23,7 @@ try:
 except AttributeError:
     pass
 disp = Show(src, view)
-disp.SetRepresentationType("Point Gaussian")  # particles have no cells
+disp.SetRepresentationType("Point Gaussian")  # discs of a spacing: reads like the matplotlib figures
 disp.GaussianRadius = 0.0012
 disp.ShaderPreset = "Plain circle"
 ColorBy(disp, ("POINTS", field))

@@ -53,6 +53,14 @@ for s, g in enumerate(grids):
     topo = g.find("Topology")
     check(topo.get("TopologyType") == "Polyvertex", "topology type")
     check(int(topo.get("NumberOfElements")) == N[s], "topology size")
+    # the connectivity (one vertex cell per particle, for ParaView's Xdmf3
+    # readers) is the gid dataset, which must be a permutation of 0..n-1
+    conn = topo.find("DataItem")
+    check(conn is not None and conn.text.strip().endswith(":/gid"), "topology connectivity is gid")
+    if conn is not None:
+        with h5py.File(os.path.join(out, conn.text.strip().split(":")[0]), "r") as f:
+            check(np.array_equal(np.sort(f["gid"][()]), np.arange(N[s])),
+                  "gid is a permutation of 0..n-1")
     check(g.find("Geometry").get("GeometryType") == "XYZ", "geometry type")
     names = set()
     for item in g.iter("DataItem"):

@@ -91,10 +91,35 @@ def new_figure(lo, hi):
     return plt.figure(figsize=(w, h))
 
 
+def field_norm(values, kind, clip=99.5):
+    """(norm, cmap) of a field kind for the soil values (one array or a
+    list of arrays: a scale shared by several panels). clip: the
+    percentile that sets the top (a few particles at a wall corner carry
+    the largest plastic strains and would wash out the bands)."""
+    v = np.concatenate([np.ravel(np.asarray(a, float)) for a in values]) if isinstance(values, list) \
+        else np.ravel(np.asarray(values, float))
+    finite = v[np.isfinite(v)]
+    if kind == "diverging":
+        m = float(np.percentile(np.abs(finite), min(clip, 99.0))) if finite.size else 0.0
+        m = m if m > 0 else 1e-30
+        return TwoSlopeNorm(0.0, -m, m), "RdBu_r"
+    if kind == "sequential0":
+        top = float(np.percentile(finite, clip)) if finite.size else 0.0
+        top = top if top > 0 else (float(finite.max()) if finite.size and finite.max() > 0 else 1e-30)
+        return Normalize(0.0, top), "viridis"
+    a = float(np.percentile(finite, 100.0 - clip)) if finite.size else 0.0
+    b = float(np.percentile(finite, clip)) if finite.size else 1.0
+    if not b > a:
+        a, b = a - 1e-30, a + 1e-30
+    return Normalize(a, b), "viridis"
+
+
 def draw_axis(fig, ax, snap, name, spacing, palette=2, sigma1=False, lo=None, hi=None,
-              colorbar=True, title=True):
+              colorbar=True, title=True, norm=None):
     """Draws one field of a snapshot on ax (particles as squares of the
-    lattice spacing, walls grey); returns the collection of the soil."""
+    lattice spacing, walls grey); returns the collection of the soil.
+    norm: (Normalize, cmap) from field_norm, e.g. shared by panels; else
+    the snapshot's own."""
     values, label, kind = field_values(snap, name)
     pos = snap["position"]
     soil = snap["kind"] == 0
@@ -117,24 +142,10 @@ def draw_axis(fig, ax, snap, name, spacing, palette=2, sigma1=False, lo=None, hi
             coll.set_cmap(ListedColormap(colours))
             coll.set_norm(Normalize(vmin=-0.5, vmax=k - 0.5))
         else:
-            finite = v[np.isfinite(v)]
-            if kind == "diverging":
-                m = float(np.percentile(np.abs(finite), 99)) if finite.size else 0.0
-                m = m if m > 0 else 1e-30
-                norm, cmap = TwoSlopeNorm(0.0, -m, m), "RdBu_r"
-            elif kind == "sequential0":
-                top = float(np.percentile(finite, 99.5)) if finite.size else 0.0
-                top = top if top > 0 else (float(finite.max()) if finite.size and finite.max() > 0 else 1e-30)
-                norm, cmap = Normalize(0.0, top), "viridis"
-            else:
-                a = float(np.percentile(finite, 0.5)) if finite.size else 0.0
-                b = float(np.percentile(finite, 99.5)) if finite.size else 1.0
-                if not b > a:
-                    a, b = a - 1e-30, a + 1e-30
-                norm, cmap = Normalize(a, b), "viridis"
+            nrm, cmap = norm if norm is not None else field_norm(v, kind)
             coll.set_array(v)
             coll.set_cmap(cmap)
-            coll.set_norm(norm)
+            coll.set_norm(nrm)
         ax.add_collection(coll)
         if kind != "marker" and colorbar:
             fig.colorbar(coll, ax=ax, label=label, shrink=0.9, pad=0.02)

@@ -21,9 +21,10 @@ analysis.csv is analysed first (tools/analyze_run.py). Needs no display.
         taper alpha + beta vs basal dip beta, with both critical taper
         curves for each phi_b (Fig. 9)
     tools/plot_studies.py panels RUN_DIR... [--shortening M ...]
-        [--fields markers,eps_p] [--xlim X0 X1]
+        [--fields markers,eps_p] [--xlim X0 X1] [--clip 97]
         particle fields side by side: a row per run, a column per field
-        and shortening (Figs. 16, 17, 19, 20)
+        and shortening (Figs. 16, 17, 19, 20); one colour scale per field
+        for all its panels, topped at the --clip percentile of their soil
     tools/plot_studies.py table RUN_DIR... [--shortening M] [--window 0.02]
         a markdown table of the slopes (mean and std over the last
         `window` of shortening; Tables 2, 3); prints, writes no file
@@ -291,7 +292,8 @@ def plot_taper(runs, labels, out, dpi, phi_bs=None, shortening=None):
     return _save(fig, out, dpi)
 
 
-def plot_panels(run_dirs, labels, out, dpi, shortenings, fields, palette=2, xlim=None):
+def plot_panels(run_dirs, labels, out, dpi, shortenings, fields, palette=2, xlim=None,
+                clip=97.0):
     """A grid of particle fields: one row per run, one column per (field,
     shortening); the paper's Figs. 16, 17, 19 and 20. All panels share
     the x range of the soil."""
@@ -322,16 +324,46 @@ def plot_panels(run_dirs, labels, out, dpi, shortenings, fields, palette=2, xlim
         lo[0], hi[0] = xlim
     w = 4.6 * len(cols)
     h = len(run_dirs) * (w / len(cols)) * (hi[1] - lo[1]) / (hi[0] - lo[0]) + 0.6 * len(run_dirs) + 0.5
-    fig, axes = plt.subplots(len(run_dirs), len(cols), figsize=(w, max(h, 2.5)), squeeze=False)
+    # one colour scale per field, shared by all its panels (so that runs and
+    # shortenings compare), its top at the `clip` percentile of them all
+    norms, cbar_label = {}, {}
+    for f in fields:
+        vals, kind = [], None
+        for row in picked:
+            for (g, _), snap in zip(cols, row):
+                if g == f:
+                    v, cbar_label[f], kind = pr.field_values(snap, f)
+                    vals.append(np.asarray(v)[snap["kind"] == 0])
+        if kind != "marker":
+            norms[f] = pr.field_norm(vals, kind, clip)
+    nr = len(run_dirs)
+    if norms:  # a thin row of colour bars under the panels
+        h += 0.6
+        fig, grid = plt.subplots(nr + 1, len(cols), figsize=(w, max(h, 2.5)), squeeze=False,
+                                 gridspec_kw=dict(height_ratios=[1.0] * nr + [0.06 * nr]))
+        axes, caxes = grid[:nr], grid[nr]
+    else:
+        fig, axes = plt.subplots(nr, len(cols), figsize=(w, max(h, 2.5)), squeeze=False)
+        caxes = None
+    last = {}
     for i, row in enumerate(picked):
         for j, snap in enumerate(row):
             ax = axes[i][j]
             f, _ = cols[j]
-            pr.draw_axis(fig, ax, snap, f, pr.particle_spacing(snap), palette, lo=lo, hi=hi,
-                         colorbar=False, title=False)
+            last[j] = pr.draw_axis(fig, ax, snap, f, pr.particle_spacing(snap), palette, lo=lo,
+                                   hi=hi, colorbar=False, title=False, norm=norms.get(f))
             sh = 100 * snap["attrs"].get("shortening", 0.0)
             ax.set_title("%s: %s, %.1f cm" % (labels[i], f, sh), fontsize=8)
             ax.tick_params(labelsize=6)
+    for j, (f, _) in enumerate(cols):
+        if caxes is None:
+            break
+        if f in norms and last.get(j) is not None:
+            cb = fig.colorbar(last[j], cax=caxes[j], orientation="horizontal")
+            cb.set_label(cbar_label[f], fontsize=7)
+            cb.ax.tick_params(labelsize=6)
+        else:
+            caxes[j].set_axis_off()
     return _save(fig, out, dpi)
 
 
@@ -379,6 +411,8 @@ def main(argv=None):
                     "this shortening (m; default the last); panels: one column per shortening")
     ap.add_argument("--xlim", type=float, nargs=2, metavar=("X0", "X1"),
                     help="panels: x range (m; default the soil's)")
+    ap.add_argument("--clip", type=float, default=97.0,
+                    help="panels: percentile of all panels' values that tops each colour scale")
     ap.add_argument("--fields", default="markers,eps_p",
                     help="panels: comma-separated fields (tools/plot_run.py names)")
     ap.add_argument("--include-static", action="store_true",
@@ -398,7 +432,7 @@ def main(argv=None):
         if len(labels) != len(args.run_dirs):
             raise SystemExit("plot_studies.py: --labels needs %d names" % len(args.run_dirs))
         plot_panels(args.run_dirs, labels, out, args.dpi, args.shortening,
-                    [f.strip() for f in args.fields.split(",")], xlim=args.xlim)
+                    [f.strip() for f in args.fields.split(",")], xlim=args.xlim, clip=args.clip)
         return 0
     runs = load(args.run_dirs)
     labels = labels_for(runs, args.labels)

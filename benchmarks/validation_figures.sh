@@ -75,3 +75,10 @@ for base in "" _weak; do
   [ -n "$runs" ] && $py tools/plot_studies.py panels $runs --labels "${labels#,}" --fields markers,eps_p \
       --shortening 0.30 --out "$fig/backstops${base}_quick_30cm.png"
 done
+# paper Fig. 18: d_vol and v_y with the effective indenter's front (black dots)
+runs="" labels=""
+for r in type1_30 type1_75 type2_15 type3_15 type3_30 type3_15_weak; do
+  [ -d "runs/backstop_${r}_quick" ] && runs="$runs runs/backstop_${r}_quick" && labels="$labels,${r//_/ }"
+done
+[ -n "$runs" ] && $py tools/plot_studies.py panels $runs --labels "${labels#,}" --fields dvol,vy --ei \
+    --shortening 0.0425 0.0925 --xlim 0.30 0.68 --out "$fig/backstops_quick_dvol_vy.png"

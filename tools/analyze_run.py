@@ -133,6 +133,27 @@ def scene_info(cfg):
     return info
 
 
+def effective_indenter_between(info, snap_a, snap_b, base_top):
+    """sandsph_analysis.effective_indenter from two snapshots of an
+    indenter scene (info: scene_info); positions are those of snap_b in
+    gid order (the returned mask is in that order too: 'gid' holds it)."""
+    d = info["spacing"]
+    oa = np.argsort(snap_a["gid"], kind="stable")
+    ob = np.argsort(snap_b["gid"], kind="stable")
+    pa, pb = snap_a["position"][oa, :2], snap_b["position"][ob, :2]
+    if len(pa) != len(pb) or info.get("indenter_top") is None:
+        return dict(angle=NAN, area=NAN, n=0, front_x=np.zeros(0), front_y=np.zeros(0),
+                    mask=np.zeros(len(pb), bool), gid=snap_b["gid"][ob])
+    kind = snap_b["kind"][ob]
+    dsh = float(snap_b["attrs"]["shortening"]) - float(snap_a["attrs"]["shortening"])
+    moved = np.hypot(*(pb - pa).T)
+    ind = (kind != 0) & (moved > 0.5 * dsh)
+    e = sa.effective_indenter(pa, pb, kind == 0, ind, d, base_top, info["indenter_top"],
+                              push_direction=info["push_direction"])
+    e["gid"] = snap_b["gid"][ob]
+    return e
+
+
 def tilt_at(info, t):
     """Slope angle (deg) at push time t: [gravity] tilt + tilt_rate t,
     bounded by tilt_max (src/simulation.c); only for snapshots older than
@@ -344,7 +365,7 @@ def analyze(run_dir, mode="auto", field="rate", lo=0.2, hi=0.8, threshold=None, 
     rho0 = np.array(info["density"] or [1560.0])
     volume0 = None
     prev_eps = None
-    prev_ei = None   # (shortening, positions sorted by gid) for the effective indenter
+    prev_ei = None   # the snapshot before, for the effective indenter
     bopt = dict(band_options or {})
     for k, sn in enumerate(snaps):
         s = first if k == 0 else sr.load_snapshot(sn.path)
@@ -408,18 +429,10 @@ def analyze(run_dir, mode="auto", field="rate", lo=0.2, hi=0.8, threshold=None, 
             tracker.update(sh, bands)
         row.update(n_bands_forward=nf, n_bands_backward=nbk)
         if info["indenter_top"] is not None and stage == 1:
-            order = np.argsort(s["gid"], kind="stable")
-            pos_all = s["position"][order, :2]
-            if (prev_ei is not None and len(prev_ei[1]) == len(pos_all)
-                    and sh - prev_ei[0] >= 0.25 * d):
-                kind = s["kind"][order]
-                moved = np.hypot(*(pos_all - prev_ei[1]).T)
-                ind = (kind != 0) & (moved > 0.5 * (sh - prev_ei[0]))
-                e = sa.effective_indenter(prev_ei[1], pos_all, kind == 0, ind, d, base_top,
-                                          info["indenter_top"],
-                                          push_direction=info["push_direction"])
+            if prev_ei is not None and sh - prev_ei["attrs"]["shortening"] >= 0.25 * d:
+                e = effective_indenter_between(info, prev_ei, s, base_top)
                 row.update(ei_angle=e["angle"], ei_area=e["area"])
-            prev_ei = (sh, pos_all)
+            prev_ei = s
         rows.append(row)
     write_csv(os.path.join(run_dir, "analysis.csv"), WEDGE_COLUMNS, rows)
     thrusts = []

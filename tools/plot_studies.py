@@ -21,10 +21,11 @@ analysis.csv is analysed first (tools/analyze_run.py). Needs no display.
         taper alpha + beta vs basal dip beta, with both critical taper
         curves for each phi_b (Fig. 9)
     tools/plot_studies.py panels RUN_DIR... [--shortening M ...]
-        [--fields markers,eps_p] [--xlim X0 X1] [--clip 97]
+        [--fields markers,eps_p] [--xlim X0 X1] [--clip 97] [--ei]
         particle fields side by side: a row per run, a column per field
         and shortening (Figs. 16, 17, 19, 20); one colour scale per field
-        for all its panels, topped at the --clip percentile of their soil
+        for all its panels, topped at the --clip percentile of their soil;
+        --ei marks the effective indenter's front (indenter scenes, Fig. 18)
     tools/plot_studies.py table RUN_DIR... [--shortening M] [--window 0.02]
         a markdown table of the slopes (mean and std over the last
         `window` of shortening; Tables 2, 3); prints, writes no file
@@ -292,14 +293,32 @@ def plot_taper(runs, labels, out, dpi, phi_bs=None, shortening=None):
     return _save(fig, out, dpi)
 
 
+def _effective_indenters(run_dir, snaps, row):
+    """{snapshot path: effective indenter since the snapshot before} for
+    the snapshots of a panel row (empty unless it is an indenter scene)."""
+    info = ar.scene_info(ar.load_config(run_dir, row[0]))
+    if info.get("indenter_top") is None:
+        return {}
+    first = sr.load_snapshot(snaps[0].path)
+    base_top = float(first["position"][first["kind"] == 0, 1].min() - 0.5 * info["spacing"])
+    paths = [sn.path for sn in snaps]
+    out = {}
+    for snap in row:
+        k = paths.index(snap["path"])
+        if k > 0 and snap["path"] not in out:
+            out[snap["path"]] = ar.effective_indenter_between(
+                info, sr.load_snapshot(paths[k - 1]), snap, base_top)
+    return out
+
+
 def plot_panels(run_dirs, labels, out, dpi, shortenings, fields, palette=2, xlim=None,
-                clip=97.0):
+                clip=97.0, ei=False):
     """A grid of particle fields: one row per run, one column per (field,
     shortening); the paper's Figs. 16, 17, 19 and 20. All panels share
     the x range of the soil."""
     shortenings = shortenings or [None]
     cols = [(f, sh) for sh in shortenings for f in fields]
-    picked = []
+    picked, eis = [], []
     for d in run_dirs:
         snaps = sr.list_snapshots(d)
         if not snaps:
@@ -311,6 +330,8 @@ def plot_panels(run_dirs, labels, out, dpi, shortenings, fields, palette=2, xlim
                 loaded[sn.path] = sr.load_snapshot(sn.path)
             row.append(loaded[sn.path])
         picked.append(row)
+        if ei:
+            eis.append(_effective_indenters(d, snaps, row))
     lo, hi = np.array([np.inf, np.inf]), np.array([-np.inf, -np.inf])
     spacing = pr.particle_spacing(picked[0][0])
     for row in picked:
@@ -353,7 +374,13 @@ def plot_panels(run_dirs, labels, out, dpi, shortenings, fields, palette=2, xlim
             last[j] = pr.draw_axis(fig, ax, snap, f, pr.particle_spacing(snap), palette, lo=lo,
                                    hi=hi, colorbar=False, title=False, norm=norms.get(f))
             sh = 100 * snap["attrs"].get("shortening", 0.0)
-            ax.set_title("%s: %s, %.1f cm" % (labels[i], f, sh), fontsize=8)
+            title = "%s: %s, %.1f cm" % (labels[i], f, sh)
+            e = eis[i].get(snap["path"]) if ei else None
+            if e is not None and len(e["front_x"]):
+                # the paper's Fig. 18: the effective indenter's front as black dots
+                ax.plot(e["front_x"], e["front_y"], "o", ms=2.0, mfc="k", mec="none")
+                title += ", E.I. %.0f°" % e["angle"]
+            ax.set_title(title, fontsize=8)
             ax.tick_params(labelsize=6)
     for j, (f, _) in enumerate(cols):
         if caxes is None:
@@ -411,6 +438,8 @@ def main(argv=None):
                     "this shortening (m; default the last); panels: one column per shortening")
     ap.add_argument("--xlim", type=float, nargs=2, metavar=("X0", "X1"),
                     help="panels: x range (m; default the soil's)")
+    ap.add_argument("--ei", action="store_true",
+                    help="panels: mark the effective indenter's front (indenter scenes)")
     ap.add_argument("--clip", type=float, default=97.0,
                     help="panels: percentile of all panels' values that tops each colour scale")
     ap.add_argument("--fields", default="markers,eps_p",
@@ -432,7 +461,8 @@ def main(argv=None):
         if len(labels) != len(args.run_dirs):
             raise SystemExit("plot_studies.py: --labels needs %d names" % len(args.run_dirs))
         plot_panels(args.run_dirs, labels, out, args.dpi, args.shortening,
-                    [f.strip() for f in args.fields.split(",")], xlim=args.xlim, clip=args.clip)
+                    [f.strip() for f in args.fields.split(",")], xlim=args.xlim, clip=args.clip,
+                    ei=args.ei)
         return 0
     runs = load(args.run_dirs)
     labels = labels_for(runs, args.labels)

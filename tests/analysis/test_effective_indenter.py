@@ -6,8 +6,14 @@ front rises from the base at theta moves with the indenter (+-5 % noise);
 the rest creeps (up to 40 % of the push) and a detached rigid block 10 cm
 ahead moves with the indenter too. The measured front inclination must be
 within 2 deg of theta, the face angle A when no sand sticks, the area
-within 15 % of the wedge's, and the detached block must not count."""
+within 15 % of the wedge's, and the detached block must not count. End to
+end: a synthetic type I 75 run directory (three snapshots) through
+tools/analyze_run.py gives ei_angle in analysis.csv, and plot_studies
+panels --ei draws it."""
 import math
+import os
+import shutil
+import tempfile
 
 import numpy as np
 
@@ -22,7 +28,8 @@ XT = 0.45            # indenter tip (type I: toe on the base; type II: at the to
 PUSH = np.array([-0.005, 0.0])
 
 
-def case(kind, face, theta):
+def geometry(kind, face, theta):
+    """Lattice soil and indenter particles, and the sand stuck to it."""
     X, Y = synth.lattice(0.0075, 0.70, B, TOP, D)
     t = 1.0 / math.tan(math.radians(face))
     if kind == "I":      # face from (XT, B) up to (XT + H t, TOP); the indenter lies behind it
@@ -44,6 +51,11 @@ def case(kind, face, theta):
         stuck = soil & (X > front)
         area = stuck.sum() * D * D
     block = soil & (X > 0.25) & (X < 0.28) & (Y < B + 0.02)
+    return X, Y, wall, soil, stuck, block, area
+
+
+def case(kind, face, theta):
+    X, Y, wall, soil, stuck, block, area = geometry(kind, face, theta)
     disp = np.zeros((len(X), 2))
     disp[wall] = PUSH
     creep = rng.uniform(0.0, 0.4, len(X))[:, None] * PUSH
@@ -70,9 +82,59 @@ def case(kind, face, theta):
               "is not part of the effective indenter" % (kind, face, theta))
 
 
+def end_to_end():
+    import analyze_run as ar
+    import plot_studies as ps
+    X, Y, wall, soil, stuck, block, _ = geometry("I", 75.0, 62.0)
+    x_face_top = XT + H / math.tan(math.radians(75.0))
+    cfg = """[run]
+name = synthetic_indenter
+[particles]
+spacing = %g
+[material.quartz_sand]
+friction = 32
+[wall.base]
+shape = box
+box = 0 0.8 0 0.0075
+[wall.mobile]
+shape = box
+box = 0.70 0.7075 0.0 0.12
+velocity = -0.02 0
+[wall.face]
+shape = segment
+segment = %g %g %g %g
+side = right
+velocity = -0.02 0
+""" % (D, XT, B, x_face_top, TOP)
+    run = tempfile.mkdtemp(prefix="sandsph_ei_")
+    with open(os.path.join(run, "config.ini"), "w") as fh:
+        fh.write(cfg)
+    sx, sy = X[soil], Y[soil]
+    wxy = np.c_[X[wall], Y[wall]]
+    moving = stuck[soil]
+    for k in range(3):
+        sh = 0.005 * k
+        creep = 0.3 * sh * (sx - 0.0075) / (XT - 0.0075)   # the layer ahead shortens a little
+        x_k = np.where(moving, sx - sh, sx - np.clip(creep, 0, 0.3 * sh))
+        synth.write_snapshot(os.path.join(run, "snap_%05d.h5" % k), x_k, sy, cfg,
+                             time=sh / 0.02, shortening=sh, step=k,
+                             wall_xy=wxy - [sh, 0.0])
+    ar.analyze(run, quiet=True)
+    rows = ar.read_csv(os.path.join(run, "analysis.csv"))
+    angles = [float(r["ei_angle"]) for r in rows[1:]]
+    print("effective indenter, analyze_run: ei_angle per snapshot", ["%.2f" % a for a in angles])
+    rep.check(len(angles) == 2 and all(abs(a - 62.0) <= 2.0 for a in angles),
+              "analyze_run writes ei_angle within 2 deg of 62 for both snapshot pairs")
+    png = ps.plot_panels([run], ["type I 75"], os.path.join(run, "ei.png"), 60, [0.01],
+                         ["vy"], ei=True)
+    rep.check(os.path.getsize(png) > 3000, "plot_studies panels --ei draws the front")
+    shutil.rmtree(run, ignore_errors=True)
+
+
 case("I", 30.0, None)     # type I 30: no sand sticks, the face itself
 case("I", 75.0, 62.0)     # paper: type I 75 -> 62
 case("II", 15.0, 70.0)    # paper: type II -> 70
 case("II", 30.0, None)    # the bare overhang: 180 - A
 case("II", 15.0, 40.0)
+end_to_end()
 rep.finish()

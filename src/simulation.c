@@ -175,6 +175,22 @@ static void block_maxima(const struct sph_particles *p, size_t b, size_t e, doub
  * block waits until its neighbours have finished reading it. Each particle
  * is computed by one task with the same operations in the same order:
  * results do not depend on the number of threads. */
+static volatile sig_atomic_t signal_received = 0;
+
+/* This rank's part of the control flags (MAX-reduced): a signal on any
+ * rank; the wall-clock limits on rank 0's clock. */
+static void control_local(const struct sph_sim *s, double f[4]) {
+  const struct sph_config *c = &s->cfg;
+  double now = MPI_Wtime();
+  f[0] = signal_received != 0;
+  f[1] = f[2] = f[3] = 0.0;
+  if (s->rank == 0) {
+    f[1] = c->max_wall_time > 0 && now - s->wall_start >= c->max_wall_time;
+    f[2] = c->ckpt_wall > 0 && now - s->wall_last_ckpt >= c->ckpt_wall;
+    f[3] = c->snapshot_wall > 0 && now - s->wall_last_snap >= c->snapshot_wall;
+  }
+}
+
 void simulation_step(struct sph_sim *s) {
   struct sph_particles *p = &s->p;
   const int nb = task_block_count(s);
@@ -276,7 +292,12 @@ void simulation_step(struct sph_sim *s) {
       if (mx[k][q] > m[q]) m[q] = mx[k][q];
   check_state(s);
   double t4 = MPI_Wtime();
-  MPI_Allreduce(MPI_IN_PLACE, m, 3, MPI_DOUBLE, MPI_MAX, s->comm);
+  double red[7] = {m[0], m[1], m[2]};
+  control_local(s, red + 3);
+  MPI_Allreduce(MPI_IN_PLACE, red, 7, MPI_DOUBLE, MPI_MAX, s->comm);
+  for (int q = 0; q < 3; q++) m[q] = red[q];
+  for (int q = 0; q < 4; q++) s->control[q] = red[3 + q];
+  s->control_step = s->total_steps + 1;
   s->v_max = sqrt(m[1]);
   s->a_max = sqrt(m[2]);
   s->step++;
@@ -352,8 +373,6 @@ static double push_fraction(const struct sph_sim *s, long max_steps) {
   return f;
 }
 
-static volatile sig_atomic_t signal_received = 0;
-
 static void on_signal(int sig) { signal_received = sig; }
 
 void simulation_install_signal_handlers(void) {
@@ -369,16 +388,13 @@ void simulation_install_signal_handlers(void) {
 /* Cadence decisions that depend on a clock or a signal, agreed by all
  * ranks (rank 0's clock, any rank's signal) at every step. */
 static void control_flags(struct sph_sim *s) {
-  const struct sph_config *c = &s->cfg;
-  double now = MPI_Wtime();
-  double f[4] = {0, 0, 0, 0};
-  f[0] = signal_received != 0;
-  if (s->rank == 0) {
-    f[1] = c->max_wall_time > 0 && now - s->wall_start >= c->max_wall_time;
-    f[2] = c->ckpt_wall > 0 && now - s->wall_last_ckpt >= c->ckpt_wall;
-    f[3] = c->snapshot_wall > 0 && now - s->wall_last_snap >= c->snapshot_wall;
+  double f[4];
+  if (s->control_step == s->total_steps && s->total_steps > 0) {
+    for (int q = 0; q < 4; q++) f[q] = s->control[q]; /* reduced with the step */
+  } else {
+    control_local(s, f);
+    MPI_Allreduce(MPI_IN_PLACE, f, 4, MPI_DOUBLE, MPI_MAX, s->comm);
   }
-  MPI_Allreduce(MPI_IN_PLACE, f, 4, MPI_DOUBLE, MPI_MAX, s->comm);
   if (f[0] > 0 || f[1] > 0) {
     if (!s->stop_requested)
       sph_message("%s: writing a checkpoint and stopping at step %ld",

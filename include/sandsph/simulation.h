@@ -95,6 +95,10 @@ struct sph_sim {
   long last_ckpt_step;
   volatile int stop_requested; /* signal or wall-time limit: checkpoint and stop */
   int ckpt_due, snap_wall_due;
+  /* control flags (signal, wall-time limits) reduced with the step's
+   * maxima, so a step costs one Allreduce; valid for control_step only */
+  double control[4];
+  long control_step;
   double wall_start, wall_last_ckpt, wall_last_snap;
 
   /* timings (s) */

@@ -41,8 +41,10 @@ if have spoint_long_quick; then
   $py tools/plot_studies.py slope $runs --phi-b 25.3 10 --out "$fig/spoint_long_quick_slopes.png"
 fi
 if have taper_sand_b-5 taper_sand_b0 taper_sand_b5 taper_sand_b10 taper_sand_b15 taper_sand_b20; then
-  extra=""
-  for b in 0 10; do [ -d "runs/taper_weak_b$b" ] && extra="$extra runs/taper_weak_b$b"; done
+  extra=""   # the weak base in the 70 cm box (the 35 cm box bounds those wedges)
+  for b in -5 0 5 10 15 20; do
+    [ -f "runs/taper_weak_long_b$b/summary.json" ] && extra="$extra runs/taper_weak_long_b$b"
+  done
   $py tools/plot_studies.py taper runs/taper_sand_b-5 runs/taper_sand_b0 runs/taper_sand_b5 \
       runs/taper_sand_b10 runs/taper_sand_b15 runs/taper_sand_b20 $extra --phi-b 25.3 10 \
       --out "$fig/taper_sand_quick.png"

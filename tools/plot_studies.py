@@ -361,7 +361,7 @@ def plot_panels(run_dirs, labels, out, dpi, shortenings, fields, palette=2, xlim
     if norms:  # a thin row of colour bars under the panels
         h += 0.6
         fig, grid = plt.subplots(nr + 1, len(cols), figsize=(w, max(h, 2.5)), squeeze=False,
-                                 gridspec_kw=dict(height_ratios=[1.0] * nr + [0.06 * nr]))
+                                 gridspec_kw=dict(height_ratios=[1.0] * nr + [0.12]))
         axes, caxes = grid[:nr], grid[nr]
     else:
         fig, axes = plt.subplots(nr, len(cols), figsize=(w, max(h, 2.5)), squeeze=False)

@@ -22,7 +22,7 @@ run() { # name scene args...; a failed run is reported and the study goes on
   /usr/bin/python3 tools/analyze_run.py "runs/$name" --quiet || true
 }
 # SKIP_DONE=1: skip the runs that finished before (runs/NAME/timings.json)
-what=${1:-all}   # or one section: stable_wedge shortening spoint calibration tilting tilting_c0 taper taper_weak taper_weak_long spoint_long spoint_long_weak appendix backstop
+what=${1:-all}   # or one section: stable_wedge shortening spoint calibration tilting tilting_c0 taper taper_weak taper_weak_long spoint_long spoint_long_weak appendix backstop backstop_heel sensitivity
 if [ "$what" = all ] || [ "$what" = stable_wedge ]; then
   for v in 0.02 0.01 0.005; do   # paper Fig. 4: rate dependence (quick: E = 0.5 MPa, 2.5 mm)
     run "stable_wedge_v$v" config/stable_wedge_quick.ini --set "wall.mobile.velocity=-$v 0" \
@@ -97,4 +97,19 @@ if [ "$what" = all ] || [ "$what" = backstop ]; then
       done
     done
   done
+fi
+if [ "$what" = all ] || [ "$what" = backstop_heel ]; then
+  # type II 15 with the face's foot blunted (a numerical variant)
+  run backstop_type2_15_heel_quick config/backstop_type2_15_heel_quick.ini
+fi
+if [ "$what" = all ] || [ "$what" = sensitivity ]; then
+  # which quick setting steepens the slopes: E x 4, V / 4, spacing / 2, one at a time
+  # (the all-sand taper at beta = 0, and the type I 15 indenter for the retro slope)
+  run taper_sand_b0_E800k config/taper_sand_quick.ini --set material.quartz_sand.young=800000
+  run taper_sand_b0_V0.5 config/taper_sand_quick.ini --set "wall.mobile.velocity=-0.005 0"
+  v="-0.005 0"
+  run backstop_type1_15_E800k config/backstop_type1_15_quick.ini --set material.quartz_sand.young=800000
+  run backstop_type1_15_V0.5 config/backstop_type1_15_quick.ini --set "wall.mobile.velocity=$v" \
+      --set "wall.face.velocity=$v" --set "wall.top.velocity=$v"
+  run taper_sand_b0_dx1.25 config/taper_sand_quick.ini --set particles.spacing=0.00125
 fi

@@ -55,12 +55,11 @@ if [ "$what" = all ] || [ "$what" = taper ]; then
   for b in -5 0 5 10 15 20; do   # paper Fig. 9: taper vs decollement dip beta
     run "taper_sand_b$b" config/taper_sand_quick.ini --set "gravity.tilt=$b"
   done
-  for b in 0 10; do
-    run "taper_weak_b$b" config/taper_weak_quick.ini --set "gravity.tilt=$b"
-  done
 fi
 if [ "$what" = all ] || [ "$what" = taper_weak ]; then
-  for b in -5 5 15 20; do
+  # the weak base in the 35 cm box: the wedges reach the far wall (kept
+  # for the record; docs/results.md uses taper_weak_long)
+  for b in -5 0 5 10 15 20; do
     run "taper_weak_b$b" config/taper_weak_quick.ini --set "gravity.tilt=$b"
   done
 fi

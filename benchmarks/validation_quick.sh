@@ -111,4 +111,5 @@ if [ "$what" = all ] || [ "$what" = sensitivity ]; then
   run backstop_type1_15_V0.5 config/backstop_type1_15_quick.ini --set "wall.mobile.velocity=$v" \
       --set "wall.face.velocity=$v" --set "wall.top.velocity=$v"
   run taper_sand_b0_dx1.25 config/taper_sand_quick.ini --set particles.spacing=0.00125
+  run backstop_type1_15_dx1.25 config/backstop_type1_15_quick.ini --set particles.spacing=0.00125
 fi

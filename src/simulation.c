@@ -168,13 +168,6 @@ static void block_maxima(const struct sph_particles *p, size_t b, size_t e, doub
   }
 }
 
-/* One step as OpenMP tasks over blocks of cell columns. The halo of the
- * state is posted first; interior blocks extrapolate wall stresses while
- * it is in flight; the two edge blocks wait for it. Dependencies follow
- * the stencil (a block reads its two neighbour blocks), so the update of a
- * block waits until its neighbours have finished reading it. Each particle
- * is computed by one task with the same operations in the same order:
- * results do not depend on the number of threads. */
 static volatile sig_atomic_t signal_received = 0;
 
 /* This rank's part of the control flags (MAX-reduced): a signal on any
@@ -191,6 +184,13 @@ static void control_local(const struct sph_sim *s, double f[4]) {
   }
 }
 
+/* One step as OpenMP tasks over blocks of cell columns. The halo of the
+ * state is posted first; interior blocks extrapolate wall stresses while
+ * it is in flight; the two edge blocks wait for it. Dependencies follow
+ * the stencil (a block reads its two neighbour blocks), so the update of a
+ * block waits until its neighbours have finished reading it. Each particle
+ * is computed by one task with the same operations in the same order:
+ * results do not depend on the number of threads. */
 void simulation_step(struct sph_sim *s) {
   struct sph_particles *p = &s->p;
   const int nb = task_block_count(s);

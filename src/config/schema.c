@@ -52,7 +52,8 @@ static const struct config_enum_name wall_shape_names[] = {
 static const struct config_enum_name side_names[] = {
     {"left", sph_wall_side_left}, {"right", sph_wall_side_right}, {NULL, 0}};
 static const struct config_enum_name slip_names[] = {
-    {"noslip", sph_slip_noslip}, {"freeslip", sph_slip_freeslip}, {NULL, 0}};
+    {"noslip", sph_slip_noslip}, {"freeslip", sph_slip_freeslip},
+    {"coulomb", sph_slip_coulomb}, {NULL, 0}};
 
 static const struct config_key run_keys[] = {
     {.name = "name", STRING(SPH_NAME_MAX), .unit = "", .def = "run",
@@ -366,7 +367,16 @@ static const struct config_key wall_keys[] = {
      .offset = WAL(ramp_time),
      .doc = "the velocity ramps linearly from 0 over this time"},
     {.name = "slip", ENUM(slip_names), .unit = "", .def = "noslip",
-     .offset = WAL(slip), .doc = "no-slip or free-slip boundary"},
+     .offset = WAL(slip),
+     .doc = "noslip (Adami), freeslip, or coulomb: sticks like noslip until the "
+            "soil's shear traction on the wall reaches c_b + tan(phi_b) N, then "
+            "slides with that traction (docs/theory.md)"},
+    {.name = "friction_angle", DOUBLE, .unit = "deg", .def = NULL, IN(0, 60),
+     .when_key = "slip", .when_value = "coulomb", .offset = WAL(friction_angle),
+     .doc = "slip = coulomb: the wall's friction angle phi_b"},
+    {.name = "friction_cohesion", DOUBLE, .unit = "Pa", .def = "0", GE(0),
+     .when_key = "slip", .when_value = "coulomb", .offset = WAL(friction_cohesion),
+     .doc = "slip = coulomb: the wall's cohesion c_b"},
 };
 
 #define NKEYS(a) ((int)(sizeof(a) / sizeof((a)[0])))

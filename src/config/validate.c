@@ -22,8 +22,8 @@ static int key_fine(struct load_state *st, int sec, int inst, const char *key) {
   return !*cfg_key_bad(st, sec, inst, cfg_key_index(sec, key));
 }
 
-/* Required keys, and keys required iff another has a value (box iff
- * shape = box). */
+/* Required keys, and keys used iff another has a value (box iff
+ * shape = box; one with a default is optional then). */
 void cfg_load_check_required(struct load_state *st, int sec, int inst) {
   const struct config_section *s = &config_sections[sec];
   struct sph_config *cfg = st->cfg;
@@ -45,7 +45,7 @@ void cfg_load_check_required(struct load_state *st, int sec, int inst) {
     if (cfg_enum_value_of(cond, key->when_value, &want))
       sph_error("schema: %s: bad value %s", key->name, key->when_value);
     int have = *(const int *)((const char *)base + cond->offset);
-    if (have == want && !given)
+    if (have == want && !given && !key->def)
       cfg_load_key_error(st, sec, inst, key->name,
                      "missing required key (needed when %s = %s)", cond->name,
                      key->when_value);

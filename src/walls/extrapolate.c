@@ -1,11 +1,14 @@
 /* The Adami et al. (2012) extrapolation of soil stress, density and
  * velocity onto the wall particles, generalised to a stress tensor with
- * gravity and wall acceleration terms. A gather over the wall's soil
+ * gravity and wall acceleration terms; the wall's condition
+ * (walls/conditions.h) then sets the ghost velocity and may limit the
+ * traction. A gather over the wall's soil
  * neighbours (the neighbour list, or the one neighbour walk when it is not
  * valid: the same pairs in the same order), instantiated per kernel; with
  * AVX-512 (core/simd.h) 8 walls at a time, one per lane, the same bits. */
 #include <math.h>
 
+#include "sandsph/walls/conditions.h"
 #include "sandsph/walls/walls.h"
 
 struct extrapolate_ctx {
@@ -72,8 +75,7 @@ extrapolate_finish(const struct extrapolate_ctx *c, size_t i, const struct extra
   struct sph_particles *p = c->p;
   const struct extrapolate_sums a = *sums;
   const double sw = a.sw, sxx = a.sxx, syy = a.syy, szz = a.szz, sxy = a.sxy;
-  const double rho = a.rho, rx = a.rx, ry = a.ry;
-  double vx = a.vx, vy = a.vy;
+  const double rho = a.rho, rx = a.rx, ry = a.ry, vx = a.vx, vy = a.vy;
   if (sw <= 0.0) {
     for (int q = 0; q < S_N; q++) p->sig[q][i] = 0.0;
     p->rho[i] = s->wall_rho;
@@ -88,28 +90,31 @@ extrapolate_finish(const struct extrapolate_ctx *c, size_t i, const struct extra
   const double inv = 1.0 / sw;
   /* equilibrium d sigma_ij/dx_j = -rho (g - a_w)_i carried across the wall */
   double tx = gax * rx * inv, ty = gay * ry * inv;
+  const struct wall_condition_in in = {
+      .v = {p->v[0][i], p->v[1][i]}, .vs = {vx * inv, vy * inv},
+      .soil = {sxx * inv, syy * inv, szz * inv, sxy * inv}, .rho = rho * inv,
+      .dt = s->dt, .spacing = s->spacing, .push = s->stage == sph_stage_push};
+  const double *soil = in.soil;
+  double sig[4], vw[2];
   if (c->isotropic) {
     double tt = tx + ty;
-    p->sig[S_XX][i] = sxx * inv - tt;
-    p->sig[S_YY][i] = syy * inv - tt;
-    p->sig[S_ZZ][i] = szz * inv - tt;
+    sig[0] = soil[0] - tt;
+    sig[1] = soil[1] - tt;
+    sig[2] = soil[2] - tt;
   } else {
-    p->sig[S_XX][i] = sxx * inv - tx;
-    p->sig[S_YY][i] = syy * inv - ty;
-    p->sig[S_ZZ][i] = szz * inv;
+    sig[0] = soil[0] - tx;
+    sig[1] = soil[1] - ty;
+    sig[2] = soil[2];
   }
-  p->sig[S_XY][i] = sxy * inv;
-  p->rho[i] = rho * inv;
-  vx *= inv;
-  vy *= inv;
-  if (w->slip == sph_slip_noslip) {
-    p->vw[0][i] = 2.0 * p->v[0][i] - vx;
-    p->vw[1][i] = 2.0 * p->v[1][i] - vy;
-  } else { /* mirror the normal part only */
-    double dn = (p->v[0][i] - vx) * w->normal[0] + (p->v[1][i] - vy) * w->normal[1];
-    p->vw[0][i] = vx + 2.0 * dn * w->normal[0];
-    p->vw[1][i] = vy + 2.0 * dn * w->normal[1];
-  }
+  sig[3] = soil[3];
+  p->rho[i] = in.rho;
+  w->condition->apply(w, &in, sig, vw); /* walls/conditions.h */
+  p->sig[S_XX][i] = sig[0];
+  p->sig[S_YY][i] = sig[1];
+  p->sig[S_ZZ][i] = sig[2];
+  p->sig[S_XY][i] = sig[3];
+  p->vw[0][i] = vw[0];
+  p->vw[1][i] = vw[1];
 }
 
 #if SPH_HAVE_AVX512

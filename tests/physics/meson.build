@@ -5,6 +5,7 @@ foreach t : [
     ['heap', 'check_heap.py', []],
     ['stable-wedge', 'check_stable_wedge.py', []],
     ['tilting-table', 'check_tilting_table.py', []],
+    ['coulomb-base', 'check_coulomb_base.py', []],
     ['determinism', 'check_determinism.py', []],
   ]
   test('physics-' + t[0], python3,

@@ -30,7 +30,7 @@ enum sph_geo_method { sph_geo_damped = 0, sph_geo_k0 = 1, sph_geo_implicit = 2 }
 enum sph_geo_k0 { sph_geo_k0_elastic = 0, sph_geo_k0_jaky = 1 };
 enum sph_geo_solver { sph_geo_gmres = 0, sph_geo_bicgstab = 1 };
 enum sph_shape { sph_shape_box = 0, sph_shape_polygon = 1, sph_shape_segment = 2 };
-enum sph_slip { sph_slip_noslip = 0, sph_slip_freeslip = 1 };
+enum sph_slip { sph_slip_noslip = 0, sph_slip_freeslip = 1, sph_slip_coulomb = 2 };
 enum sph_wall_stress { sph_wall_stress_diagonal = 0, sph_wall_stress_isotropic = 1 };
 enum sph_wall_side { sph_wall_side_left = 0, sph_wall_side_right = 1 };
 
@@ -74,7 +74,9 @@ struct sph_wall_config {
   int layers;                  /* segment: number of particle layers (>= 3) */
   double velocity[2];          /* m/s, prescribed after the geostatic stage */
   double ramp_time;            /* s, velocity ramps linearly from 0 */
-  int slip;                    /* enum sph_slip */
+  int slip;                    /* enum sph_slip (walls/conditions.h) */
+  double friction_angle;       /* deg, slip = coulomb: the wall's friction */
+  double friction_cohesion;    /* Pa, slip = coulomb: its cohesion */
   int mobile;                  /* derived: velocity != 0 */
 };
 

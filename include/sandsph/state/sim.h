@@ -18,11 +18,16 @@ enum sph_stage { sph_stage_geostatic = 0, sph_stage_push = 1 };
 
 /* Runtime data of a wall (its motion is analytic in time, so wall
  * positions never drift and are identical on every rank). */
+struct wall_condition;
+
 struct sph_wall {
   double velocity[2];   /* target velocity */
   double ramp_time;
   double normal[2];     /* unit normal pointing into the soil (free slip) */
-  int slip;
+  int slip;             /* enum sph_slip */
+  const struct wall_condition *condition; /* of slip (walls/conditions.h) */
+  double friction_mu, friction_cohesion;  /* slip = coulomb: tan(phi_b), c_b */
+  double friction_vslip; /* slip = coulomb: faster is sliding (walls/setup.c) */
   int mobile;
   double disp[2], vnow[2]; /* current displacement and velocity (walls_set_motion) */
   int is_box;           /* a box at least 3 layers thick: impenetrable (time/) */

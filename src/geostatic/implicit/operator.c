@@ -125,7 +125,7 @@ void implicit_assemble(struct sph_sim *s, struct implicit_system *sys) {
        * u_w = u~ - 2 (u~ . n) n, u~ the Shepard average of the soil u */
       const struct sph_wall *wl = &s->walls[p->wall[i]];
       double P[2][2] = {{-1.0, 0.0}, {0.0, -1.0}};
-      if (wl->slip != sph_slip_noslip) {
+      if (wl->slip == sph_slip_freeslip) { /* coulomb sticks at rest */
         const double nx = wl->normal[0], ny = wl->normal[1];
         P[0][0] = 1.0 - 2.0 * nx * nx; P[0][1] = -2.0 * nx * ny;
         P[1][0] = -2.0 * ny * nx;      P[1][1] = 1.0 - 2.0 * ny * ny;

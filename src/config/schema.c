@@ -37,6 +37,8 @@
 #define ENUM(names) .type = config_type_enum, .enums = (names)
 #define LIST(n) .type = config_type_list, .count = (n)
 
+static const struct config_enum_name qs_check_names[] = {
+    {"off", sph_qs_off}, {"warn", sph_qs_warn}, {"stop", sph_qs_stop}, {NULL, 0}};
 static const struct config_enum_name wall_stress_names[] = {
     {"diagonal", sph_wall_stress_diagonal},
     {"isotropic", sph_wall_stress_isotropic},
@@ -78,6 +80,21 @@ static const struct config_key run_keys[] = {
      .offset = CFG(max_wall_time),
      .doc = "write a checkpoint and stop (exit 0) once the run has used this much "
             "wall-clock time; 0 = no limit"},
+    {.name = "quasi_static_check", ENUM(qs_check_names), .unit = "", .def = "warn",
+     .offset = CFG(qs_check),
+     .doc = "in the push stage, at every series row: warn (or stop, exit 1) when the "
+            "kinetic/elastic energy ratio or the inertial number passes its limit "
+            "(docs/performance.md#quasi-static)"},
+    {.name = "max_kinetic_ratio", DOUBLE, .unit = "-", .def = "1", GT(0),
+     .offset = CFG(qs_max_kinetic_ratio),
+     .doc = "limit on kinetic / elastic energy of the soil (series.csv kinetic_ratio; "
+            "the quick taper 0.04-0.07, the quick S-point 0.18-0.21, the quick stable "
+            "wedge 0.27 (it slides as a body), the taper at 4x its wall speed 0.6-0.8)"},
+    {.name = "max_inertial_number", DOUBLE, .unit = "-", .def = "0.01", GT(0),
+     .offset = CFG(qs_max_inertial),
+     .doc = "limit on the inertial number gamma_rms dx sqrt(rho/p) (series.csv inertial; "
+            "the quick taper 0.003-0.0045, S-point 0.003, stable wedge 0.007, the taper at "
+            "4x its wall speed 0.013-0.015)"},
 };
 
 static const struct config_key domain_keys[] = {

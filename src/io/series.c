@@ -9,7 +9,7 @@
 
 const char sph_output_series_header[] =
     "step,stage,time,shortening,dt,kinetic,w_internal,w_gravity,v_rms,v_max,"
-    "a_rms,mass,area,n_soil,n_wall";
+    "a_rms,mass,area,n_soil,n_wall,elastic,kinetic_ratio,inertial";
 
 void output_series(struct sph_output *o, const struct sph_diagnostics *d) {
   output_series_counted(o);
@@ -17,10 +17,11 @@ void output_series(struct sph_output *o, const struct sph_diagnostics *d) {
   if (!f) return; /* not rank 0 */
   int r = fprintf(f,
                   "%ld,%d,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,"
-                  "%.10g,%.10g,%.10g,%ld,%ld\n",
+                  "%.10g,%.10g,%.10g,%ld,%ld,%.10g,%.10g,%.10g\n",
                   d->step, d->stage, d->time, d->shortening, d->dt, d->kinetic,
                   d->w_internal, d->w_gravity, d->v_rms, d->v_max, d->a_rms,
-                  d->mass, d->area, d->n_soil, d->n_wall);
+                  d->mass, d->area, d->n_soil, d->n_wall, d->elastic, d->kinetic_ratio,
+                  d->inertial);
   if (r < 0 || fflush(f) != 0)
     sph_error("cannot write %s/series.csv: %s", output_dir(o), strerror(errno));
 }

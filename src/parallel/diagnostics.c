@@ -8,7 +8,7 @@
 #include "sandsph/parallel/diagnostics.h"
 #include "sandsph/state/sim.h"
 
-enum { Q_KE, Q_WI, Q_WG, Q_V2, Q_AREA, Q_MASS, Q_A2, Q_NSOIL, Q_NWALL, Q_N };
+enum { Q_KE, Q_WI, Q_WG, Q_V2, Q_AREA, Q_MASS, Q_A2, Q_NSOIL, Q_NWALL, Q_G2, Q_P, Q_EEL, Q_N };
 
 void diagnostics_compute(struct sph_sim *s, struct sph_diagnostics *d) {
   const struct sph_particles *p = &s->p;
@@ -40,6 +40,18 @@ void diagnostics_compute(struct sph_sim *s, struct sph_diagnostics *d) {
       q[Q_A2] += m * a2;
       q[Q_NSOIL] += 1;
       if (v2 > vmax) vmax = v2;
+      /* the quasi-static measures: shear rate sqrt(2 e:e) of the deviatoric
+       * rate (e_zz = -tr/3 in plane strain), pressure, elastic energy */
+      const double tr3 = (p->l[0][i] + p->l[3][i]) / 3.0;
+      const double exx = p->l[0][i] - tr3, eyy = p->l[3][i] - tr3;
+      q[Q_G2] += V * 2.0 * (exx * exx + eyy * eyy + tr3 * tr3 + 2.0 * dxy * dxy);
+      const double pr = -(p->sig[S_XX][i] + p->sig[S_YY][i] + p->sig[S_ZZ][i]) / 3.0;
+      const double sxx = p->sig[S_XX][i] + pr, syy = p->sig[S_YY][i] + pr;
+      const double szz = p->sig[S_ZZ][i] + pr, sxy = p->sig[S_XY][i];
+      const struct sph_material *mt = &s->mat[p->material[i]];
+      q[Q_P] += V * pr;
+      q[Q_EEL] += V * ((sxx * sxx + syy * syy + szz * szz + 2.0 * sxy * sxy) / (4.0 * mt->G) +
+                       pr * pr / (2.0 * mt->K));
     }
   }
   double tot[Q_N] = {0};
@@ -80,5 +92,14 @@ void diagnostics_compute(struct sph_sim *s, struct sph_diagnostics *d) {
   d->a_rms = tot[Q_MASS] > 0 ? sqrt(tot[Q_A2] / tot[Q_MASS]) : 0.0;
   d->v_max = sqrt(vmax);
   d->n_soil = (long)tot[Q_NSOIL];
+  d->elastic = tot[Q_EEL];
+  d->kinetic_ratio = tot[Q_EEL] > 0 ? tot[Q_KE] / tot[Q_EEL] : 0.0;
+  /* I = gamma_rms dx sqrt(rho / p): the spacing is the grain the continuum
+   * resolves; rms rate and mean pressure of the soil (a band's own rate is
+   * higher: the number is a scene's, compared with itself) */
+  const double pm = tot[Q_AREA] > 0 ? tot[Q_P] / tot[Q_AREA] : 0.0;
+  d->inertial = pm > 0 ? sqrt(tot[Q_G2] / tot[Q_AREA]) * s->spacing *
+                             sqrt(tot[Q_MASS] / tot[Q_AREA] / pm)
+                       : 0.0;
   d->n_wall = (long)tot[Q_NWALL];
 }

@@ -3,6 +3,7 @@
 #include "sandsph/run/run.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "sandsph/control/control.h"
@@ -39,6 +40,29 @@ static double push_fraction(const struct sph_sim *s, long max_steps) {
   long ms = max_steps > 0 ? max_steps : c->max_steps;
   if (ms > 0 && (double)s->step / ms > f) f = (double)s->step / ms;
   return f;
+}
+
+/* The quasi-static regime ([run] quasi_static_check), at every series
+ * row of the push: d is global, so every rank decides alike. The limits
+ * are heuristics from the quick taper (docs/performance.md#quasi-static). */
+static void quasi_static_check(struct sph_sim *s, const struct sph_diagnostics *d) {
+  const struct sph_config *c = &s->cfg;
+  if (c->qs_check == sph_qs_off || d->stage != sph_stage_push || d->time <= 0.0) return;
+  s->qs_max_ratio = fmax(s->qs_max_ratio, d->kinetic_ratio);
+  s->qs_max_inertial = fmax(s->qs_max_inertial, d->inertial);
+  const int over = d->kinetic_ratio > c->qs_max_kinetic_ratio || d->inertial > c->qs_max_inertial;
+  if (!over || (s->qs_warned && c->qs_check == sph_qs_warn)) return;
+  char why[600];
+  snprintf(why, sizeof why,
+           "the run left the quasi-static regime at step %ld (t = %g s, shortening %.3g cm): "
+           "kinetic/elastic energy %.3g (max_kinetic_ratio %.3g), inertial number %.3g "
+           "(max_inertial_number %.3g); inertia now shapes the result: lower the wall speed "
+           "(kinetic/elastic ~ V^2 E, inertial ~ V) or set [run] quasi_static_check",
+           d->step, d->time, 100.0 * d->shortening, d->kinetic_ratio, c->qs_max_kinetic_ratio,
+           d->inertial, c->qs_max_inertial);
+  if (c->qs_check == sph_qs_stop) sph_fail_all(s->rank == 0 ? why : NULL);
+  if (s->rank == 0) fprintf(stderr, "sandsph: warning: %s (warned once)\n", why);
+  s->qs_warned = 1;
 }
 
 /* The push starts from rest at time 0, displacements measured from here. */
@@ -119,6 +143,7 @@ long simulation_run(struct sph_sim *s, struct sph_output *out, long max_steps) {
     if (out && (snap || s->step % c->series_interval == 0)) {
       diagnostics_compute(s, &d);
       output_series(out, &d);
+      quasi_static_check(s, &d);
       if (snap) {
         double t0 = MPI_Wtime();
         output_snapshot(out, &s->p, &d);
@@ -146,6 +171,10 @@ long simulation_run(struct sph_sim *s, struct sph_output *out, long max_steps) {
   MPI_Allreduce(MPI_IN_PLACE, &migrated, 1, MPI_LONG, MPI_SUM, s->comm);
   MPI_Allreduce(MPI_IN_PLACE, &contacts, 1, MPI_LONG, MPI_SUM, s->comm);
   sph_message("walls: %ld times a soil particle was put back on a box wall face", contacts);
+  if (c->qs_check != sph_qs_off && out)
+    sph_message("quasi-static: largest kinetic/elastic energy %.3g (limit %.3g), inertial number "
+                "%.3g (limit %.3g) over the series rows of this push",
+                s->qs_max_ratio, c->qs_max_kinetic_ratio, s->qs_max_inertial, c->qs_max_inertial);
   sph_message("decomposition: %ld rebalances, last imbalance %.3f (max/mean cost - 1)",
               s->rebalances, s->imbalance);
   long steps = s->step - steps_start;

@@ -6,6 +6,7 @@ foreach t : [
     ['stable-wedge', 'check_stable_wedge.py', []],
     ['tilting-table', 'check_tilting_table.py', []],
     ['coulomb-base', 'check_coulomb_base.py', []],
+    ['quasi-static', 'check_quasi_static.py', []],
     ['determinism', 'check_determinism.py', []],
   ]
   test('physics-' + t[0], python3,

@@ -79,9 +79,21 @@ def compare(a, b):
                     continue
                 if np.asarray(fa.attrs[k]).tobytes() != np.asarray(fb.attrs[k]).tobytes():
                     diffs.append("%s:@%s" % (s, k))
-    ca, cb = open(os.path.join(a, "series.csv")).read(), open(os.path.join(b, "series.csv")).read()
-    if ca != cb:
-        diffs.append("series.csv")
+    # series.csv: every column both builds write, as printed (a build may
+    # add columns: they are new measures, not changed results)
+    ra = open(os.path.join(a, "series.csv")).read().splitlines()
+    rb = open(os.path.join(b, "series.csv")).read().splitlines()
+    ha, hb = ra[0].split(","), rb[0].split(",") if rb else []
+    common = [c for c in ha if c in hb]
+    ia, ib = [ha.index(c) for c in common], [hb.index(c) for c in common]
+    if len(ra) != len(rb) or len(common) != len(ha):
+        diffs.append("series.csv: %d vs %d rows, columns %s vs %s" % (len(ra), len(rb), ha, hb))
+    else:
+        for la, lb in zip(ra[1:], rb[1:]):
+            fa_, fb_ = la.split(","), lb.split(",")
+            if [fa_[i] for i in ia] != [fb_[i] for i in ib]:
+                diffs.append("series.csv")
+                break
     return diffs
 
 

@@ -33,6 +33,7 @@ enum sph_shape { sph_shape_box = 0, sph_shape_polygon = 1, sph_shape_segment = 2
 enum sph_slip { sph_slip_noslip = 0, sph_slip_freeslip = 1, sph_slip_coulomb = 2 };
 enum sph_wall_stress { sph_wall_stress_diagonal = 0, sph_wall_stress_isotropic = 1 };
 enum sph_wall_side { sph_wall_side_left = 0, sph_wall_side_right = 1 };
+enum sph_qs_check { sph_qs_off = 0, sph_qs_warn = 1, sph_qs_stop = 2 };
 
 /* [material.NAME] */
 struct sph_material_config {
@@ -162,6 +163,9 @@ struct sph_config {
   double ckpt_wall;            /* s of wall clock between checkpoints */
   int ckpt_keep;               /* checkpoints kept (oldest removed) */
   double max_wall_time;        /* [run]: checkpoint and stop before this, 0 = none */
+  int qs_check;                /* [run] quasi_static_check: enum sph_qs_check */
+  double qs_max_kinetic_ratio; /* [run] max_kinetic_ratio: kinetic / elastic energy */
+  double qs_max_inertial;      /* [run] max_inertial_number */
 
   int nmaterials, nregions, nwalls;
   struct sph_material_config materials[SPH_MAX_MATERIALS];

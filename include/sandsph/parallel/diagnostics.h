@@ -21,6 +21,9 @@ struct sph_diagnostics {
   double mass;          /* kg/m of soil */
   double area;          /* m^2 of soil */
   long n_soil, n_wall;
+  double elastic;       /* J/m: elastic energy of the soil, s:s/4G + p^2/2K */
+  double kinetic_ratio; /* kinetic / elastic energy: << 1 when quasi-static */
+  double inertial;      /* inertial number gamma_rms dx sqrt(rho / p) */
 };
 
 /* Global measures, reduced deterministically (identical on all ranks). */

@@ -113,6 +113,8 @@ struct sph_sim {
   long wall_contacts;   /* soil particles put back on a box wall face (this rank) */
   long migrated;        /* particles moved to another rank (this rank received) */
   long rebalances;      /* times the column split was redone */
+  int qs_warned;        /* the quasi-static warning was printed (run/push.c) */
+  double qs_max_ratio, qs_max_inertial; /* largest values of the push so far */
   double imbalance;     /* last measured max/mean cost - 1 */
   int balance_due;      /* a load-balance check waits for the next rebuild */
   int mpi_thread_level; /* MPI_Init_thread provided level */

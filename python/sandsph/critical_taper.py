@@ -127,3 +127,31 @@ def thrust_dips(phi, psi=0.0, psi_b=0.0):
     th = thrust_angles(phi, psi)
     return {"forward": {k: v - psi_b for k, v in th.items()},
             "backward": {k: v + psi_b for k, v in th.items()}}
+
+
+def delivered_friction(phi, psi=0.0, match="plane_strain"):
+    """What the Drucker-Prager sand of the code delivers for Mohr-Coulomb
+    phi and psi (deg) and its [material] dp_match, in plane-strain plastic
+    flow (docs/theory.md, tests/physics/check_dp_match.py):
+    (phi_eff, phi_band): phi_eff the friction of the in-plane Mohr circle
+    (what the critical taper sees), phi_band the friction mobilised on a
+    shear band of dilatancy psi, tan(phi_band) = sin(phi_eff) cos(psi) /
+    (1 - sin(phi_eff) sin(psi)) (Davis 1968): the no-slip base's phi_b.
+    The paper's plane_strain match is exact for psi = phi only."""
+    f, p = math.radians(phi), math.radians(psi)
+    ap = math.sqrt(6.0) * math.sin(p) / math.sqrt(3.0 + math.sin(p) ** 2)
+    S = math.sqrt(1.0 - ap * ap / 6.0)
+    if match == "plane_strain":
+        t = math.tan(f)
+        af = math.sqrt(6.0) * t / math.sqrt(3.0 + 4.0 * t * t)
+    elif match == "plane_strain_flow":
+        af = math.sqrt(2.0) * math.sin(f) / (S + math.sqrt(2.0) * ap * math.sin(f) / 6.0)
+    elif match == "compression_cone":
+        af = 2.0 * math.sqrt(6.0) * math.sin(f) / (3.0 - math.sin(f))
+    else:
+        raise ValueError("unknown dp_match %r" % match)
+    # F = ||s|| + af p - k with s_zz = -ap ||s|| / 3: R = -m sin(phi_eff) (c = 0)
+    se = af * S / (math.sqrt(2.0) * (1.0 - af * ap / 6.0))
+    phi_eff = math.degrees(math.asin(min(se, 1.0)))
+    band = math.degrees(math.atan(se * math.cos(p) / (1.0 - se * math.sin(p))))
+    return phi_eff, band

@@ -46,6 +46,7 @@ static const struct config_enum_name wall_stress_names[] = {
 static const struct config_enum_name dp_match_names[] = {
     {"plane_strain", sph_dp_plane_strain},
     {"compression_cone", sph_dp_compression_cone},
+    {"plane_strain_flow", sph_dp_plane_strain_flow},
     {NULL, 0}};
 static const struct config_enum_name region_shape_names[] = {
     {"box", sph_shape_box}, {"polygon", sph_shape_polygon}, {NULL, 0}};
@@ -338,7 +339,11 @@ static const struct config_key material_keys[] = {
             "plastic, the paper's) or elastic (linear, ignores friction, dilation, cohesion)"},
     {.name = "dp_match", ENUM(dp_match_names), .unit = "", .def = "plane_strain",
      .offset = MAT(dp_match),
-     .doc = "how the Drucker-Prager cone is fitted to Mohr-Coulomb"},
+     .doc = "how the Drucker-Prager cone is fitted to Mohr-Coulomb: plane_strain (the "
+            "paper's; plastic flow with psi < phi then mobilises less than phi: 30.5 deg "
+            "in-plane, 26.9 deg on a psi = 0 band for phi = 32), plane_strain_flow (the "
+            "plane-strain flow state meets phi for the chosen psi; = plane_strain at psi = "
+            "phi), compression_cone (triaxial outer cone)"},
 };
 
 static const struct config_key region_keys[] = {

@@ -47,6 +47,17 @@ void dp_params_from_mohr_coulomb(struct dp_params *p, double young,
     p->alpha_phi = s6 * tf / df;
     p->k = s6 * cohesion / df;
     p->alpha_psi = s6 * tp / sqrt(3.0 + 4.0 * tp * tp);
+  } else if (match == sph_dp_plane_strain_flow) {
+    /* Plastic flow in plane strain, d_zz = 0, puts s_zz = -alpha_psi ||s|| / 3,
+     * so ||s|| = sqrt(2) R / S, S = sqrt(1 - alpha_psi^2 / 6), R the in-plane
+     * radius; F = 0 then reads R = c cos(phi) - m sin(phi) (m the in-plane
+     * mean) for these alpha_phi, k. alpha_psi gives the in-plane dilatancy
+     * sin(psi) = alpha_psi / (sqrt(2) S). */
+    const double sf = sin(phi), sp = sin(psi);
+    p->alpha_psi = s6 * sp / sqrt(3.0 + sp * sp);
+    const double S = sqrt(1.0 - p->alpha_psi * p->alpha_psi / 6.0);
+    p->alpha_phi = sqrt(2.0) * sf / (S + sqrt(2.0) * p->alpha_psi * sf / 6.0);
+    p->k = sqrt(2.0) * cohesion * cos(phi) * (1.0 - p->alpha_phi * p->alpha_psi / 6.0) / S;
   } else if (match == sph_dp_compression_cone) {
     /* Outer cone: touches the MC pyramid on the compression meridian. */
     const double sf = sin(phi), sp = sin(psi);

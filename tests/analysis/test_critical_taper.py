@@ -56,6 +56,16 @@ rep.check(abs(th["roscoe"] - 39.5) < 1e-12 and abs(th["arthur"] - 34.25) < 1e-12
 dips = ct.thrust_dips(32.0, 0.0, 14.23)
 rep.check(abs(dips["forward"]["arthur"] - 22.77) < 1e-9 and abs(dips["backward"]["arthur"] - 51.23) < 1e-9,
           "Arthur dips in the wedge: forward %.2f, backward %.2f" % (dips["forward"]["arthur"], dips["backward"]["arthur"]))
+# the delivered material (docs/theory.md; measured in tests/physics/check_dp_match.py)
+t = math.tan(math.radians(32.0))
+for args, want in (((32.0, 0.0, "plane_strain"),
+                    (math.degrees(math.asin(math.sqrt(3) * t / math.sqrt(3 + 4 * t * t))), 26.87)),
+                   ((32.0, 32.0, "plane_strain"), (32.0, 32.0)),
+                   ((32.0, 0.0, "plane_strain_flow"), (32.0, math.degrees(math.atan(math.sin(math.radians(32)))))),
+                   ((32.0, 15.0, "plane_strain_flow"), (32.0, None))):
+    pe, pb = ct.delivered_friction(*args)
+    ok = abs(pe - want[0]) < 1e-9 and (want[1] is None or abs(pb - want[1]) < 0.005)
+    rep.check(ok, "delivered friction %s: phi_eff %.4f, band %.3f (%s)" % (args, pe, pb, want))
 try:
     ct.critical_taper(32.0, 33.0)
     rep.check(False, "phi_b > phi rejected")

@@ -7,6 +7,7 @@ foreach t : [
     ['tilting-table', 'check_tilting_table.py', []],
     ['coulomb-base', 'check_coulomb_base.py', []],
     ['quasi-static', 'check_quasi_static.py', []],
+    ['dp-match', 'check_dp_match.py', []],
     ['determinism', 'check_determinism.py', []],
   ]
   test('physics-' + t[0], python3,

@@ -5,7 +5,7 @@
 #ifndef SANDSPH_CONSTITUTIVE_DRUCKER_PRAGER_H
 #define SANDSPH_CONSTITUTIVE_DRUCKER_PRAGER_H
 
-enum sph_dp_match { sph_dp_plane_strain = 0, sph_dp_compression_cone = 1 };
+enum sph_dp_match { sph_dp_plane_strain = 0, sph_dp_compression_cone = 1, sph_dp_plane_strain_flow = 2 };
 
 struct dp_params {
   double K, G;          /* bulk and shear modulus, Pa */
@@ -18,8 +18,11 @@ struct dp_params {
 enum dp_result { dp_elastic = 0, dp_cone = 1, dp_apex = 2 };
 
 /* From Mohr-Coulomb parameters (angles in degrees) with the chosen match
- * (enum sph_dp_match): plane strain (default in 2D) or triaxial
- * compression (outer) cone. */
+ * (enum sph_dp_match): plane strain (default in 2D, the paper's; exact for
+ * associated flow), plane-strain flow (exact for the chosen psi: the
+ * in-plane Mohr circle of plastic flow with d_zz^p = 0 touches the MC line
+ * of phi and c; the same as plane strain at psi = phi), or triaxial
+ * compression (outer) cone. docs/theory.md derives them. */
 void dp_params_from_mohr_coulomb(struct dp_params *p, double young,
                                  double poisson, double friction_deg,
                                  double dilation_deg, double cohesion,

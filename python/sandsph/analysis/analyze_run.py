@@ -27,7 +27,7 @@ from .basal_friction import basal_friction, tilt_ramp_friction
 from .effective_indenter import effective_indenter_between
 from .results import (SLOPE_COLUMNS, THRUST_COLUMNS, WEDGE_COLUMNS, read_csv, write_csv,
                       write_summary)
-from .scene import assumed_phi_b, choose_mode, load_config, main_material, scene_info, tilt_at
+from .scene import assumed_phi_b, choose_mode, delivered_phi_b, load_config, main_material, scene_info, tilt_at
 from .surface import envelope
 from .thrusts import ThrustTracker, detect_bands
 from .wedges import doubly_vergent, reference_level, single_wedge
@@ -152,6 +152,15 @@ def analyze(run_dir, mode="auto", field="rate", lo=0.2, hi=0.8, threshold=None, 
     except ValueError:
         amin = amax = NAN
     psib = ct.psi_b(phi, min(pb, phi))
+    # the same for the material the model delivers (docs/theory.md)
+    phi_eff, _ = ct.delivered_friction(phi, psi, info["dp_match"].get(mname, "plane_strain"))
+    pb_eff = delivered_phi_b(info, mname)
+    try:
+        emin, emax = ct.critical_taper(phi_eff, min(pb_eff, phi_eff), info["tilt"])
+    except ValueError:
+        emin = emax = NAN
+    summary.update(critical_taper_effective=dict(phi=phi_eff, phi_b=pb_eff, alpha_min=emin,
+                                                 alpha_max=emax))
     summary.update(phi_b=pb, phi_b_rule=pb_rule, push_direction=info["push_direction"],
                    wall_x0=info["wall_x0"], pusher=info["pusher"],
                    critical_taper=dict(alpha_min=amin, alpha_max=amax, psi_b=psib,

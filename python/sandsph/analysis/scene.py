@@ -3,6 +3,8 @@
 pusher and its direction, indenters; and the choices made from them (the
 mode, the main material, the assumed basal friction)."""
 import math
+
+from ..critical_taper import delivered_friction
 import os
 
 import numpy as np
@@ -52,6 +54,7 @@ def scene_info(cfg):
     info["dilation"] = {m: _num(cfg["material." + m].get("dilation", 0), 0.0) for m in mats}
     info["cohesion"] = {m: _num(cfg["material." + m].get("cohesion", 10), 10.0) for m in mats}
     info["density"] = [_num(cfg["material." + m].get("density", 1560), 1560.0) for m in mats]
+    info["dp_match"] = {m: cfg["material." + m].get("dp_match", "plane_strain").strip() for m in mats}
     walls = []
     for s in cfg:
         if not s.startswith("wall."):
@@ -60,7 +63,9 @@ def scene_info(cfg):
         vel = _nums(w.get("velocity", "0 0")) or [0.0, 0.0]
         walls.append(dict(name=s.split(".", 1)[1], shape=w.get("shape", "box").strip(),
                           box=_nums(w.get("box", "")), segment=_nums(w.get("segment", "")),
-                          velocity=vel, mobile=any(abs(v) > 0 for v in vel)))
+                          velocity=vel, mobile=any(abs(v) > 0 for v in vel),
+                          slip=w.get("slip", "noslip").strip(),
+                          friction_angle=_num(w.get("friction_angle", "nan"), float("nan"))))
     info["walls"] = walls
     mobile = [w for w in walls if w["mobile"]]
     # a rigid indenter: moving segment walls; its top is their highest point
@@ -112,6 +117,19 @@ def main_material(snap, info):
     i = int(vals[np.argmax(cnt)])
     name = info["materials"][i] if 0 <= i < len(info["materials"]) else info["materials"][0]
     return i, name
+
+
+def delivered_phi_b(info, mat):
+    """The basal friction the model delivers (docs/theory.md): the band
+    friction of the soil on the base (of [material.weak_base] when there
+    is one), or a Coulomb base's own friction where that is lower."""
+    m = "weak_base" if "weak_base" in info["friction"] else mat
+    _, band = delivered_friction(info["friction"][m], info["dilation"].get(m, 0.0),
+                                 info.get("dp_match", {}).get(m, "plane_strain"))
+    base = [w for w in info["walls"] if w["name"] == "base" and w.get("slip") == "coulomb"]
+    if base and math.isfinite(base[0]["friction_angle"]):
+        return min(band, base[0]["friction_angle"])
+    return band
 
 
 def assumed_phi_b(info, phi):

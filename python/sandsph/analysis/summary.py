@@ -110,6 +110,10 @@ def summarize(run_dir, reanalyze=False, quiet=True, write=True):
     beta = _f(s.get("tilt", 0.0))
     res.update(shortening=end, window=window, phi=_f(s.get("phi")), phi_b=_f(s.get("phi_b")),
                beta=beta, alpha_min=amin, alpha_max=amax, angle_of_repose=_f(s.get("phi")))
+    ce = s.get("critical_taper_effective") or {}
+    if ce:  # the material the model delivers (docs/theory.md)
+        res.update(phi_eff=_f(ce.get("phi")), phi_b_eff=_f(ce.get("phi_b")),
+                   alpha_min_eff=_f(ce.get("alpha_min")), alpha_max_eff=_f(ce.get("alpha_max")))
     if s.get("mode") == "double":
         for k in ("alpha_p", "alpha_r"):
             m, sd, n = _mean_std(push, k, end, window)
@@ -196,6 +200,11 @@ def table(res):
             add(("critical taper (phi_b %.3g°)" % res["phi_b"],
                  "alpha_min %s, alpha_max %s" % (_deg(res["alpha_min"]), _deg(res["alpha_max"]))))
             add(("alpha against it", res.get("alpha_vs_critical")))
+            if np.isfinite(res.get("alpha_min_eff", NAN)):
+                add(("critical taper of the delivered sand (phi_eff %.3g°, phi_b %.3g°)"
+                     % (res["phi_eff"], res["phi_b_eff"]),
+                     "alpha_min %s, alpha_max %s" % (_deg(res["alpha_min_eff"]),
+                                                   _deg(res["alpha_max_eff"]))))
             p = res.get("paper")
             if p:
                 add((p["source"], _deg(p["alpha"])))

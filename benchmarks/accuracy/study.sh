@@ -5,7 +5,8 @@
 # 1.25 mm. Each run writes runs/accuracy/<name>; tools/analyze_run.py
 # measures it. One rank by default, so the study can run beside other work:
 #   RANKS=1 EXE=build/src/sandsph benchmarks/accuracy/study.sh SECTION...
-# Sections: taper_dx shortening_dx taper_changes (see below). Wall times
+# Sections: taper_dx taper_dx_fine shortening_dx taper_changes taper_coulomb
+# taper_long spoint_long_dx (see below). Wall times
 # are printed and kept in runs/accuracy/<name>/timings.json.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -47,6 +48,26 @@ for what in "${@:-taper_dx}"; do
     run taper_b0_dx0.00125_h1.5 $taper $d --set kernel.h_over_spacing=1.5
     run taper_b0_dx0.00125_c0 $taper $d --set material.quartz_sand.cohesion=0
     run taper_b0_dx0.00125_V0.2 $taper $d --set "wall.mobile.velocity=-0.002 0" ;;
+  taper_coulomb)   # a Coulomb base of the paper's phi_b instead of the no-slip one
+    for dx in 0.0025 0.00125; do
+      run "taper_b0_dx${dx}_coulomb25.3" $taper --set particles.spacing=$dx \
+          --set wall.base.slip=coulomb --set wall.base.friction_angle=25.3
+    done ;;
+  taper_long)   # the same layer and pre-formed wedge in a 70 cm box: is alpha set by the box?
+    L=(--set domain.xmax=0.725 --set "region.sand.box=0.0075 0.7075 0.0075 0.0425"
+       --set "region.wedge.vertices=0.6075 0.0425 0.7075 0.0425 0.7075 0.060133"
+       --set "wall.base.box=0 0.725 0 0.0075" --set "wall.mobile.box=0.7075 0.715 0.0 0.12")
+    C=(--set wall.base.slip=coulomb --set wall.base.friction_angle=25.3)
+    for dx in 0.0025 0.00125; do
+      run "taper_b0_long70_dx${dx}_noslip" $taper "${L[@]}" --set particles.spacing=$dx
+      run "taper_b0_long70_dx${dx}_coulomb" $taper "${L[@]}" "${C[@]}" --set particles.spacing=$dx
+    done ;;
+  spoint_long_dx)   # the double-length S-point at the paper's spacing, quick E and V
+    Q=(--set "wall.film.velocity=-0.02 0" --set "wall.mobile.velocity=-0.02 0"
+       --set material.quartz_sand.young=2e5)
+    run spoint_long_dx0.00125_quick config/spoint_long_paper.ini "${Q[@]}"
+    run spoint_long_weak_dx0.00125_quick config/spoint_long_weak_paper.ini "${Q[@]}" \
+        --set material.weak_base.young=2e5 ;;
   *) echo "unknown section $what"; exit 2 ;;
   esac
 done

@@ -65,6 +65,30 @@ static void quasi_static_check(struct sph_sim *s, const struct sph_diagnostics *
   s->qs_warned = 1;
 }
 
+/* Where the fastest soil particle is, for the blow-up message: each rank
+ * finds its own (owned cell columns), MPI_MAXLOC picks the rank (the
+ * lowest on a tie), and that rank writes "particle ID at (x, y) with
+ * velocity (vx, vy), material M" into where. Collective. */
+static void fastest_particle(const struct sph_sim *s, char *where, size_t n) {
+  const struct sph_particles *p = &s->p;
+  const struct sph_grid *g = &s->grid;
+  const int ncol = g->col_hi - g->col_lo, ncy = g->ncy;
+  size_t best = SIZE_MAX;
+  double v2max = -1.0;
+  for (size_t i = g->cell_start[ncy]; i < g->cell_start[(ncol + 1) * ncy]; i++) {
+    if (p->kind[i] != sph_kind_soil) continue;
+    const double v2 = p->v[0][i] * p->v[0][i] + p->v[1][i] * p->v[1][i];
+    if (v2 > v2max) v2max = v2, best = i;
+  }
+  struct { double v; int rank; } in = {v2max, s->rank}, out;
+  MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MAXLOC, s->comm);
+  where[0] = 0;
+  if (out.rank == s->rank && best != SIZE_MAX)
+    snprintf(where, n, "particle %lld at (%g, %g) with velocity (%g, %g) m/s, material '%s'",
+             (long long)p->gid[best], p->x[0][best], p->x[1][best], p->v[0][best],
+             p->v[1][best], s->cfg.materials[p->material[best]].name);
+}
+
 /* The push starts from rest at time 0, displacements measured from here. */
 static void push_start(struct sph_sim *s, struct sph_output *out) {
   const struct sph_config *c = &s->cfg;
@@ -119,17 +143,23 @@ long simulation_run(struct sph_sim *s, struct sph_output *out, long max_steps) {
   int wrote_last = !resumed_in_push || output_last_snapshot_step(out) == s->total_steps;
   while (!push_done(s, max_steps)) {
     step_advance(s);
-    char why[512] = "";
-    if (s->v_max > v_limit)
-      snprintf(why, sizeof why, "numerical blow-up at step %ld (t = %g s): the fastest particle moves at %g m/s, "
-                "more than 10x free fall from the domain height plus the wall speed (%g m/s): "
-                "kinetic energy grows without load. Reduce [time] cfl.",
-                s->total_steps, s->time, s->v_max, v_limit / 10);
+    char why[768] = "";
+    if (s->v_max > v_limit) {
+      char where[256];
+      fastest_particle(s, where, sizeof where); /* collective: v_max is global */
+      if (where[0])
+        snprintf(why, sizeof why, "numerical blow-up at step %ld (t = %g s, shortening %.4g cm): "
+                  "the fastest particle moves at %g m/s, more than 10x free fall from the domain "
+                  "height plus the wall speed (%g m/s): kinetic energy grows without load. It is "
+                  "%s. Reduce [time] cfl, or look at that place in the last snapshot.",
+                  s->total_steps, s->time, 100.0 * s->shortening, s->v_max, v_limit / 10, where);
+      sph_fail_all(where[0] ? why : NULL); /* the owner of the fastest particle says it */
+    }
     if (c->dt_fixed <= 0 && s->dt < dt_floor)
       snprintf(why, sizeof why, "numerical blow-up at step %ld (t = %g s): the time step collapsed to %g s "
                 "(< 1e-4 of the elastic CFL step); max |a| = %g m/s^2",
                 s->total_steps, s->time, s->dt, s->a_max);
-    if (why[0]) sph_fail_all(s->rank == 0 ? why : NULL); /* v_max, dt: global values */
+    if (why[0]) sph_fail_all(s->rank == 0 ? why : NULL); /* dt: a global value */
     wrote_last = 0;
     int snap = s->snap_wall_due;
     if (s->shortening >= s->next_snap_shortening - 1e-12) {

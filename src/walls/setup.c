@@ -19,6 +19,34 @@ static double coulomb_slip_velocity(const struct sph_config *c) {
   return 0.01 * v;
 }
 
+/* A box thinner than 3 layers that lies on another box wall, its back
+ * face on that box's soil face and within it (the S-point's film on the
+ * base), is as impenetrable as a thick one: soil can reach it from its
+ * soil face only, and without the projection soil that gets between the
+ * film and the base is squeezed there until it blows up (the double-length
+ * S-point at 1.25 mm, particle 2031 at 25.8 cm, docs/results.md). */
+static int box_backed(const struct sph_sim *s, int w) {
+  const struct sph_wall *a = &s->walls[w];
+  const double tol = 0.1 * s->cfg.spacing;
+  for (int o = 0; o < s->nwalls; o++) {
+    const struct sph_wall *b = &s->walls[o];
+    if (o == w || !b->is_box || s->cfg.walls[o].shape != sph_shape_box) continue;
+    if (a->normal[1] != 0.0 && a->normal[1] == b->normal[1]) { /* both face up or down */
+      const double back = a->normal[1] > 0 ? a->box[2] : a->box[3];
+      const double face = b->normal[1] > 0 ? b->box[3] : b->box[2];
+      if (fabs(back - face) < tol && a->box[0] >= b->box[0] - tol && a->box[1] <= b->box[1] + tol)
+        return 1;
+    }
+    if (a->normal[0] != 0.0 && a->normal[0] == b->normal[0]) { /* both face sideways */
+      const double back = a->normal[0] > 0 ? a->box[0] : a->box[1];
+      const double face = b->normal[0] > 0 ? b->box[1] : b->box[0];
+      if (fabs(back - face) < tol && a->box[2] >= b->box[2] - tol && a->box[3] <= b->box[3] + tol)
+        return 1;
+    }
+  }
+  return 0;
+}
+
 void walls_init(struct sph_sim *s) {
   const struct sph_config *c = &s->cfg;
   s->nwalls = c->nwalls;
@@ -39,5 +67,8 @@ void walls_init(struct sph_sim *s) {
     rw->mobile = wc->mobile; /* derived once, by the config */
     wall_shape_of(wc->shape)->setup(c, wc, rw);
   }
+  for (int w = 0; w < c->nwalls; w++)
+    if (c->walls[w].shape == sph_shape_box && !s->walls[w].is_box && box_backed(s, w))
+      s->walls[w].is_box = 2; /* impenetrable: thin, on another box */
 }
 

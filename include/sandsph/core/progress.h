@@ -9,6 +9,7 @@ struct sph_progress {
   long steps_last;
   long steps_start;
   double particles;     /* global particle count (soil + walls) */
+  double fraction_start; /* fraction_done at the first report (a restart starts late) */
 };
 
 double progress_clock(void);

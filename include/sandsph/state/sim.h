@@ -30,7 +30,7 @@ struct sph_wall {
   double friction_vslip; /* slip = coulomb: faster is sliding (walls/setup.c) */
   int mobile;
   double disp[2], vnow[2]; /* current displacement and velocity (walls_set_motion) */
-  int is_box;           /* a box at least 3 layers thick: impenetrable (time/) */
+  int is_box;           /* impenetrable (time/): 1 at least 3 layers thick, 2 thin on another box */
   double box[4];        /* xmin xmax ymin ymax at rest */
 };
 

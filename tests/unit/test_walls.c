@@ -1,0 +1,107 @@
+/* Unit test of the walls module: which box walls are impenetrable
+ * (walls/setup.c: thick boxes, and thin boxes lying on another box, the
+ * S-point's film) and the Coulomb condition (walls/condition_coulomb.c):
+ * below its limit it is the no-slip ghost and leaves the stress; past it
+ * the mean of soil and ghost shear is +-tau_c = c_b + tan(phi_b) N with N
+ * unchanged, the free-slip ghost velocity, and the sign of the slip once
+ * the soil slides faster than v_slip. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "sandsph/config/config.h"
+#include "sandsph/walls/conditions.h"
+#include "sandsph/walls/walls.h"
+
+static int failures = 0;
+static void check(int ok, const char *what) {
+  printf("%s: %s\n", ok ? "PASS" : "FAIL", what);
+  if (!ok) failures++;
+}
+
+static const char scene[] =
+    "[run]\nname = walls\nshortening = 0.05\n"
+    "[domain]\nxmin = 0\nxmax = 0.5\nymin = 0\nymax = 0.2\n"
+    "[particles]\nspacing = 0.005\n"
+    "[material.sand]\n"
+    "[region.layer]\nmaterial = sand\nshape = box\nbox = 0.02 0.48 0.025 0.05\n"
+    "[wall.base]\nshape = box\nbox = 0 0.4 0 0.015\nslip = coulomb\nfriction_angle = 25\n"
+    "friction_cohesion = 10\n"
+    "[wall.film]\nshape = box\nbox = 0.25 0.38 0.015 0.025\nvelocity = -0.001 0\n"
+    "[wall.overhang]\nshape = box\nbox = 0.35 0.45 0.015 0.025\n"
+    "[wall.plate]\nshape = box\nbox = 0.1 0.2 0.1 0.11\n"
+    "[wall.pusher]\nshape = box\nbox = 0.485 0.5 0.025 0.2\nvelocity = -0.001 0\n";
+
+int main(void) {
+  static struct sph_sim s;
+  memset(&s, 0, sizeof s);
+  if (config_load_text(&s.cfg, scene, "test_walls", stderr) != 0) {
+    printf("FAIL: the test scene does not load\n");
+    return 1;
+  }
+  walls_init(&s);
+  int base = -1, film = -1, over = -1, plate = -1;
+  for (int w = 0; w < s.nwalls; w++) {
+    const char *n = s.cfg.walls[w].name;
+    if (!strcmp(n, "base")) base = w;
+    if (!strcmp(n, "film")) film = w;
+    if (!strcmp(n, "overhang")) over = w;
+    if (!strcmp(n, "plate")) plate = w;
+  }
+  check(base >= 0 && s.walls[base].is_box == 1, "the 3-layer base is impenetrable");
+  check(film >= 0 && s.walls[film].is_box == 2,
+        "a 2-layer film lying on the base is impenetrable (backed)");
+  check(over >= 0 && s.walls[over].is_box == 0, "a thin box reaching beyond the base is not");
+  check(plate >= 0 && s.walls[plate].is_box == 0, "a thin plate in the air is not");
+
+  /* the Coulomb base: n = (0, 1), t = (-1, 0): tau = t . sigma . n = -sxy */
+  const struct sph_wall *w = &s.walls[base];
+  const double mu = tan(25.0 * M_PI / 180.0);
+  check(w->condition == wall_condition_of(sph_slip_coulomb) && fabs(w->friction_mu - mu) < 1e-15 &&
+            w->friction_cohesion == 10.0 && w->friction_vslip > 0.0,
+        "slip = coulomb sets its condition, tan(phi_b), c_b and v_slip");
+  struct wall_condition_in in = {.v = {0.0, 0.0}, .vs = {0.0, 0.0}, .rho = 1560.0, .dt = 1e-5,
+                                 .spacing = 0.005, .push = 1};
+  const double N = 500.0, tau_c = 10.0 + mu * N;
+  double sig[4], vw[2];
+  /* below the limit: stick, stress untouched */
+  double soil0[4] = {-400.0, -N, -450.0, -0.5 * tau_c};
+  memcpy(in.soil, soil0, sizeof soil0);
+  memcpy(sig, soil0, sizeof sig);
+  in.vs[0] = 1e-9;
+  w->condition->apply(w, &in, sig, vw);
+  check(!memcmp(sig, soil0, sizeof sig) && vw[0] == -in.vs[0] && vw[1] == 0.0,
+        "below tau_c: stress as extrapolated, no-slip ghost velocity");
+  /* past it at rest: the mean shear is tau_c with the sign of tau, N kept */
+  double soil1[4] = {-400.0, -N, -450.0, 2.0 * tau_c};
+  memcpy(in.soil, soil1, sizeof soil1);
+  memcpy(sig, soil1, sizeof sig);
+  w->condition->apply(w, &in, sig, vw);
+  const double mean = 0.5 * (soil1[3] + sig[3]);
+  check(fabs(mean - tau_c) < 1e-12 * tau_c && sig[0] == soil1[0] && sig[1] == soil1[1] &&
+            sig[2] == soil1[2] && vw[0] == in.vs[0],
+        "past tau_c (onset): mean shear = tau_c, normal stresses kept, free-slip ghost");
+  /* sliding in +x faster than v_slip (and than one step of tau_c gives): kinetic friction against the slip,
+   * whatever the stress (sigma_xy = +tau_c resists soil moving +x) */
+  memcpy(in.soil, soil0, sizeof soil0);
+  memcpy(sig, soil0, sizeof sig);
+  in.vs[0] = 10.0 * fmax(w->friction_vslip, 2.0 * tau_c * in.dt / (in.rho * in.spacing));
+  w->condition->apply(w, &in, sig, vw);
+  check(fabs(0.5 * (soil0[3] + sig[3]) - tau_c) < 1e-12 * tau_c && vw[0] == in.vs[0],
+        "sliding: kinetic friction tau_c against the slip, free-slip ghost");
+  /* in tension the wall holds nothing (c_b aside) */
+  double soil2[4] = {100.0, 100.0, 100.0, 50.0};
+  memcpy(in.soil, soil2, sizeof soil2);
+  memcpy(sig, soil2, sizeof sig);
+  in.vs[0] = 0.0;
+  w->condition->apply(w, &in, sig, vw);
+  check(fabs(0.5 * (soil2[3] + sig[3])) < 1e-12, "tension beyond c_b / mu: no shear carried");
+  /* the geostatic stage: always stuck */
+  memcpy(sig, soil1, sizeof sig);
+  memcpy(in.soil, soil1, sizeof soil1);
+  in.push = 0;
+  w->condition->apply(w, &in, sig, vw);
+  check(!memcmp(sig, soil1, sizeof sig), "geostatic stage: sticks");
+  printf("%d failure(s)\n", failures);
+  return failures != 0;
+}

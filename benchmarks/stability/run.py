@@ -63,7 +63,8 @@ def one(exe, scene, label, cfl, sets, shortening):
     r = isolated.run(cmd, env=env, capture_output=True, text=True)
     wall = time.time() - t0
     row = dict(variant=label, cfl=cfl, exit=r.returncode, wall_s=round(wall, 1), alpha="",
-               vrms_ratio="", reason="")
+               vrms_ratio="", reason="", qs_warning=int("quasi-static regime" in r.stderr),
+               max_kinetic_ratio="", max_inertial="")
     if r.returncode != 0:
         m = re.search(r"sandsph: error: (.*)", r.stderr)
         row["reason"] = (m.group(1) if m else (r.stderr.strip().splitlines() or ["?"])[-1])[:300]
@@ -75,6 +76,9 @@ def one(exe, scene, label, cfl, sets, shortening):
         row["alpha"] = round(float(last[-1]["alpha"]), 2)
     ser = list(csv.DictReader(open(os.path.join(out, "series.csv"))))
     push = [x for x in ser if x["stage"] == "1" and float(x["shortening"]) > 0.005]
+    if push and "kinetic_ratio" in push[0]:
+        row["max_kinetic_ratio"] = round(max(float(x["kinetic_ratio"]) for x in push), 4)
+        row["max_inertial"] = round(max(float(x["inertial"]) for x in push), 5)
     if push:
         v = sorted(float(x["v_rms"]) for x in push)[len(push) // 2]
         row["vrms_ratio"] = round(v / 0.02, 3)
@@ -104,7 +108,8 @@ def main():
             r["class"] = "drift"
         else:
             r["class"] = "stable"
-    keys = ["variant", "cfl", "class", "exit", "alpha", "vrms_ratio", "wall_s", "reason"]
+    keys = ["variant", "cfl", "class", "exit", "alpha", "vrms_ratio", "qs_warning",
+            "max_kinetic_ratio", "max_inertial", "wall_s", "reason"]
     with open(os.path.join(a.out, "stability.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, keys)
         w.writeheader()
@@ -120,6 +125,11 @@ def main():
     for r in rows:
         if r["class"] == "blow-up":
             print("  %s, CFL %g: %s" % (r["variant"], r["cfl"], r["reason"][:160]))
+    drift = [r for r in rows if r["class"] == "drift"]
+    stable = [r for r in rows if r["class"] == "stable"]
+    print("quasi-static warning ([run] quasi_static_check = warn): %d of %d drifting runs, "
+          "%d of %d stable runs" % (sum(r["qs_warning"] for r in drift), len(drift),
+                                    sum(r["qs_warning"] for r in stable), len(stable)))
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -135,11 +145,14 @@ def main():
             ax.scatter(r["cfl"], i, s=140, c=colour[r["class"]], marker="s")
             if r["alpha"] != "":
                 ax.annotate("%.1f" % r["alpha"], (r["cfl"], i), fontsize=6, ha="center", va="center")
+            if r.get("qs_warning"):
+                ax.scatter(r["cfl"], i + 0.32, s=14, c="k", marker="x")
     ax.set_yticks(range(len(VARIANTS)))
     ax.set_yticklabels([v[0] for v in VARIANTS])
     ax.set_xlabel("CFL number ([time] cfl)")
-    ax.set_title("Stability map, quick beta = 0 taper, 2.5 mm, %.0f cm: green stable, orange drift "
-                 "(alpha off by > %g deg or v_rms/V > 25 %%), red blow-up; labels: alpha (deg)"
+    ax.set_title("Stability map, quick beta = 0 taper, 2.5 mm, %.0f cm of shortening\n"
+                 "green stable, orange drift (alpha off by > %g deg or v_rms/V by > 25 %%), "
+                 "red blow-up (stopped); labels: alpha (deg); x: quasi-static warning"
                  % (100 * a.shortening, a.tol_alpha), fontsize=8)
     ax.grid(alpha=0.3)
     fig.tight_layout()

@@ -8,6 +8,7 @@ foreach t : [
     ['coulomb-base', 'check_coulomb_base.py', []],
     ['quasi-static', 'check_quasi_static.py', []],
     ['dp-match', 'check_dp_match.py', []],
+    ['stability-boundary', 'check_stability_boundary.py', []],
     ['determinism', 'check_determinism.py', []],
   ]
   test('physics-' + t[0], python3,

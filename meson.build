@@ -43,6 +43,8 @@ endif
 conf = configuration_data()
 conf.set_quoted('SANDSPH_VERSION', meson.project_version())
 conf.set('SANDSPH_HAVE_HYPRE', hypre_dep.found() ? 1 : 0)
+# sandsph run / analyze print the result summary with tools/summary.py
+conf.set_quoted('SANDSPH_TOOLS_DIR', meson.project_source_root() / 'tools')
 vcs = vcs_tag(input: 'src/version.h.in', output: 'version.h',
               command: ['git', 'describe', '--always', '--dirty', '--tags'],
               fallback: meson.project_version())

@@ -4,7 +4,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <spawn.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -14,7 +16,35 @@
 #include "sandsph/io/checkpoint.h"
 #include "sandsph/io/output.h"
 #include "sandsph/run/run.h"
+#include "sandsph_config.h"
 #include "version.h"
+
+extern char **environ;
+
+/* The result summary of a run directory (tools/summary.py: slopes, taper
+ * against the critical taper, v_rms/V, thrusts; also into summary.json),
+ * by Debian's python3 with numpy and h5py. Returns its exit status, or -1
+ * with a note when it cannot start (the run's own result is unaffected). */
+static int print_summary(const char *dir) {
+  const char *tools = getenv("SANDSPH_TOOLS_DIR") ? getenv("SANDSPH_TOOLS_DIR") : SANDSPH_TOOLS_DIR;
+  char script[SPH_PATH_MAX + 32];
+  snprintf(script, sizeof script, "%s/summary.py", tools);
+  const char *py = access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
+  if (access(script, R_OK) != 0) {
+    fprintf(stderr, "sandsph: no summary: %s not found (set SANDSPH_TOOLS_DIR)\n", script);
+    return -1;
+  }
+  fflush(stdout);
+  char *args[] = {(char *)py, script, (char *)dir, NULL};
+  pid_t pid;
+  if (posix_spawnp(&pid, py, NULL, NULL, args, environ) != 0) {
+    fprintf(stderr, "sandsph: no summary: cannot start %s\n", py);
+    return -1;
+  }
+  int st = 0;
+  while (waitpid(pid, &st, 0) < 0) {}
+  return WIFEXITED(st) ? WEXITSTATUS(st) : 1;
+}
 
 static void usage(FILE *f) {
   fprintf(f,
@@ -24,6 +54,7 @@ static void usage(FILE *f) {
           "                        [--max-steps N] [--quiet] [--force]\n"
           "                        [--restart DIR_OR_CHECKPOINT]\n"
           "  sandsph check SCENE.ini [--set ...]   validate the scene, write nothing\n"
+          "  sandsph analyze RUN_DIR               the result summary of a run\n"
           "  sandsph config-reference               every config key (Markdown)\n"
           "  sandsph --help | --version\n\n"
           "options:\n"
@@ -31,7 +62,10 @@ static void usage(FILE *f) {
           "  --set s.key=value   override a config key (repeatable; instance\n"
           "                      sections as material.sand.friction=30)\n"
           "  --max-steps N       stop the push after N steps\n"
-          "  --quiet             no progress lines\n"
+          "  --quiet             no progress lines (and no summary)\n"
+          "  --summary, --no-summary\n"
+          "                      print the result summary at the end of a run with\n"
+          "                      a mobile wall (default: when stdout is a terminal)\n"
           "  --force             write into DIR even if it holds a run\n"
           "  --restart PATH      continue from the newest checkpoint of a run\n"
           "                      directory (or from one checkpoint file); any\n"
@@ -80,11 +114,22 @@ int main(int argc, char **argv) {
     MPI_Finalize();
     return 0;
   }
+  if (!strcmp(cmd, "analyze")) {
+    int rc = 0;
+    if (argc != 3) {
+      rc = bad_usage("analyze needs one run directory", NULL);
+      return rc;
+    }
+    if (sph_rank() == 0) rc = print_summary(argv[2]);
+    MPI_Bcast(&rc, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    MPI_Finalize();
+    return rc < 0 ? sph_exit_failed_run : rc;
+  }
   int check_only = !strcmp(cmd, "check");
   if (strcmp(cmd, "run") && !check_only) return bad_usage("unknown command", cmd);
   const char *scene = NULL, *outdir = NULL, *restart = NULL;
   long max_steps = 0;
-  int quiet = 0, force = 0, nset = 0;
+  int quiet = 0, force = 0, nset = 0, summary = -1; /* -1: if stdout is a terminal */
   char **sets = malloc(sizeof(char *) * (size_t)argc);
   for (int i = 2; i < argc; i++) {
     const char *a = argv[i];
@@ -106,6 +151,10 @@ int main(int argc, char **argv) {
       if (++i >= argc) return bad_usage("--max-steps needs a number", NULL);
       max_steps = strtol(argv[i], &end, 10);
       if (*end || max_steps < 0) return bad_usage("--max-steps needs a number >= 0", argv[i]);
+    } else if (!strcmp(a, "--summary")) {
+      summary = 1;
+    } else if (!strcmp(a, "--no-summary")) {
+      summary = 0;
     } else if (!strcmp(a, "--quiet") || !strcmp(a, "-q")) {
       quiet = 1;
     } else if (!strcmp(a, "--force")) {
@@ -259,9 +308,17 @@ int main(int argc, char **argv) {
   }
   sph_message("results in %s (%d snapshots; open snapshots.xdmf in ParaView)",
               output_dir(out), output_snapshot_count(out));
+  char done_dir[SPH_PATH_MAX + 64];
+  snprintf(done_dir, sizeof done_dir, "%s", output_dir(out));
+  int mobile = 0;
+  for (int w = 0; w < cfg.nwalls; w++) mobile |= cfg.walls[w].mobile;
+  if (summary < 0) summary = !quiet && isatty(STDOUT_FILENO);
   output_close(out);
   simulation_free(&sim);
   free(sets);
+  const int rank = sph_rank();
   MPI_Finalize();
+  /* after MPI: the summary is a plain child process of rank 0 */
+  if (rank == 0 && summary && mobile) print_summary(done_dir);
   return 0;
 }

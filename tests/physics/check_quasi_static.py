@@ -8,7 +8,9 @@ leaves the quasi-static regime. On the quick taper (first 1 cm):
     V^2: at 4 V the medians rise 4x (within 25 %) and 16x (within 40 %);
   - at 4 V the default limits are passed: a warning with the step and the
     numbers, exit 0 (warn) or exit 1 with the message and no MPI banner
-    (stop), also on 2 ranks."""
+    (stop), also on 2 ranks.
+And the result summary at the end of a run (`--summary`) and from
+`sandsph analyze DIR`."""
 import os
 import sys
 import tempfile
@@ -39,12 +41,21 @@ def medians(out):
     return np.median(a["kinetic_ratio"][m]), np.median(a["inertial"][m]), m.sum()
 
 
-r1, o1 = launch(0.02)
+r1, o1 = launch(0.02, ["--summary"])
 k1, i1, n1 = medians(o1)
 rep.check(r1.returncode == 0 and "warning" not in r1.stderr and n1 >= 5,
           "V = 2 cm/s: exit %d, no warning (%d series rows)" % (r1.returncode, n1))
 rep.check(0.02 < k1 < 0.1 and 1e-3 < i1 < 6e-3,
           "V = 2 cm/s: kinetic/elastic %.3g (0.02-0.1), inertial number %.3g (1e-3 - 6e-3)" % (k1, i1))
+# the result summary: `run --summary` prints it (tools/summary.py) and
+# `sandsph analyze DIR` prints it again; a missing directory is exit 2
+rep.check("slope alpha at" in r1.stdout and os.path.exists(os.path.join(o1, "summary.json")),
+          "run --summary prints the result table and writes summary.json")
+ra = isolated.run([exe, "analyze", o1], env=scenelib.ENV, capture_output=True, text=True)
+rb = isolated.run([exe, "analyze", o1 + "-missing"], env=scenelib.ENV, capture_output=True, text=True)
+rep.check(ra.returncode == 0 and "slope alpha at" in ra.stdout and rb.returncode == 2,
+          "sandsph analyze DIR: exit %d with the table; a missing directory: exit %d"
+          % (ra.returncode, rb.returncode))
 r4, o4 = launch(0.08)
 k4, i4, _ = medians(o4)
 rep.check(abs(i4 / i1 / 4 - 1) < 0.25 and abs(k4 / k1 / 16 - 1) < 0.4,

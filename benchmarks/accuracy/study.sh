@@ -6,7 +6,9 @@
 # measures it. One rank by default, so the study can run beside other work:
 #   RANKS=1 EXE=build/src/sandsph benchmarks/accuracy/study.sh SECTION...
 # Sections: taper_dx taper_dx_fine shortening_dx taper_changes taper_coulomb
-# taper_long spoint_long_dx (see below). Wall times
+# taper_long spoint_long_dx taper_series_fine taper_weak_fine taper_changes2
+# taper_av2_cfl
+# (see below). Wall times
 # are printed and kept in runs/accuracy/<name>/timings.json.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -62,6 +64,24 @@ for what in "${@:-taper_dx}"; do
       run "taper_b0_long70_dx${dx}_noslip" $taper "${L[@]}" --set particles.spacing=$dx
       run "taper_b0_long70_dx${dx}_coulomb" $taper "${L[@]}" "${C[@]}" --set particles.spacing=$dx
     done ;;
+  taper_series_fine)   # paper Fig. 9 at the paper's spacing, sand base (beta = 0 is taper_dx)
+    for b in -5 5 10 15 20; do
+      run "taper_b${b}_dx0.00125" $taper --set particles.spacing=0.00125 --set "gravity.tilt=$b"
+    done ;;
+  taper_weak_fine)   # the weak base (70 cm box) at the paper's spacing
+    for b in 0 10; do
+      run "taper_weak_long_b${b}_dx0.00125" config/taper_weak_long_quick.ini \
+          --set particles.spacing=0.00125 --set "gravity.tilt=$b"
+    done ;;
+  taper_changes2)   # more single changes at 1.25 mm
+    d="--set particles.spacing=0.00125"
+    run taper_b0_dx0.00125_av0.5 $taper $d --set sph.av_alpha=0.5 --set sph.av_beta=0.5
+    run taper_b0_dx0.00125_av2 $taper $d --set sph.av_alpha=2 --set sph.av_beta=2
+    run taper_b0_dx0.00125_wsiso $taper $d --set walls.stress_extrapolation=isotropic
+    run taper_b0_dx0.00125_Epaper $taper $d --set material.quartz_sand.young=5e6 ;;
+  taper_av2_cfl)   # AV 2 is stable to CFL 0.4 on the stability map: the same slopes in half the steps?
+    run taper_b0_dx0.00125_av2_cfl0.4 $taper --set particles.spacing=0.00125 \
+        --set sph.av_alpha=2 --set sph.av_beta=2 --set time.cfl=0.4 ;;
   spoint_long_dx)   # the double-length S-point at the paper's spacing, quick E and V
     Q=(--set "wall.film.velocity=-0.02 0" --set "wall.mobile.velocity=-0.02 0"
        --set material.quartz_sand.young=2e5)

@@ -23,7 +23,7 @@ FORMAT = "sandsph-snapshot-1"
 
 SERIES_COLUMNS = ("step", "stage", "time", "shortening", "dt", "kinetic",
                   "w_internal", "w_gravity", "v_rms", "v_max", "a_rms", "mass",
-                  "area", "n_soil", "n_wall")
+                  "area", "n_soil", "n_wall", "elastic", "kinetic_ratio", "inertial")
 _INT_COLUMNS = {"step", "stage", "n_soil", "n_wall"}
 
 # One snapshot of a run: push time (s), shortening (m, None when only the
@@ -33,7 +33,9 @@ Snapshot = namedtuple("Snapshot", "time shortening path n")
 
 def load_series(run_dir):
     """series.csv as a numpy structured array (one record per row; empty
-    when the run wrote only the header). Columns: SERIES_COLUMNS."""
+    when the run wrote only the header). Columns: the file's header,
+    SERIES_COLUMNS for this version (runs written before the quasi-static
+    measures lack the last three)."""
     path = os.path.join(run_dir, "series.csv") if os.path.isdir(run_dir) else run_dir
     with open(path, newline="") as f:
         rows = list(csv.reader(f))

@@ -460,16 +460,17 @@ static void check_files(const char *dir, const char *config) {
     CHECK(strncmp(csv, sph_output_series_header, hl) == 0 && csv[hl] == '\n',
           "series.csv header");
     CHECK(strncmp(csv, "step,stage,time,shortening,dt,kinetic,w_internal,"
-                       "w_gravity,v_rms,v_max,a_rms,mass,area,n_soil,n_wall\n",
+                       "w_gravity,v_rms,v_max,a_rms,mass,area,n_soil,n_wall,elastic,"
+                       "kinetic_ratio,inertial\n",
                   hl + 1) == 0,
           "series.csv header is not the documented one");
     CHECK(count(csv, "\n") == 1 + 3, "series.csv: %d lines", count(csv, "\n"));
     const char *row = strchr(csv, '\n') + 1;
     const char *want_row = "100,0,-0.25,0,1e-05,0.1,-0,0.3333333333,0.0001,0.0002,"
-                           "0.001,123.456,0.0785,48,9\n";
+                           "0.001,123.456,0.0785,48,9,0,0,0\n";
     CHECK(strncmp(row, want_row, strlen(want_row)) == 0,
           "series.csv first row: %.120s", row);
-    CHECK(count(row, ",") == 3 * 14, "series.csv: columns");
+    CHECK(count(row, ",") == 3 * 17, "series.csv: columns");
     free(csv);
   }
 }

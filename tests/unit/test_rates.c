@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "sandsph/walls/conditions.h"
 #include "sandsph/core/simd.h"
 #include "sandsph/sph/rates.h"
 #include "sandsph/walls/walls.h"
@@ -37,6 +38,7 @@ static void setup(struct sph_sim *s, int kernel) {
   s->wall_rho = 1560;
   s->nwalls = 1;
   s->walls[0].normal[1] = 1.0;
+  s->walls[0].condition = wall_condition_of(sph_slip_noslip); /* walls_init's part */
   s->stage = sph_stage_push;
   const double domain[4] = {0, L, 0, H};
   grid_init(&s->grid, domain, s->kern.support + s->skin, 0);

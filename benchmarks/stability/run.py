@@ -94,8 +94,17 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--tol-alpha", type=float, default=1.0)
     ap.add_argument("--out", default=os.path.join(ROOT, "benchmarks", "stability", "results"))
+    ap.add_argument("--replot", action="store_true", help="redraw the PNG from the CSV in --out")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
+    if a.replot:
+        rows = list(csv.DictReader(open(os.path.join(a.out, "stability.csv"))))
+        for r in rows:
+            r["cfl"] = float(r["cfl"])
+            r["alpha"] = float(r["alpha"]) if r["alpha"] else ""
+            r["qs_warning"] = int(r.get("qs_warning") or 0)
+        plot(rows, a)
+        return
     tasks = [(label, cfl, sets) for label, sets in VARIANTS for cfl in CFLS]
     with ThreadPoolExecutor(a.jobs) as pool:
         rows = list(pool.map(lambda t: one(a.exe, a.scene, t[0], t[1], t[2], a.shortening), tasks))
@@ -130,6 +139,10 @@ def main():
     print("quasi-static warning ([run] quasi_static_check = warn): %d of %d drifting runs, "
           "%d of %d stable runs" % (sum(r["qs_warning"] for r in drift), len(drift),
                                     sum(r["qs_warning"] for r in stable), len(stable)))
+    plot(rows, a)
+
+
+def plot(rows, a):
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -150,10 +163,10 @@ def main():
     ax.set_yticks(range(len(VARIANTS)))
     ax.set_yticklabels([v[0] for v in VARIANTS])
     ax.set_xlabel("CFL number ([time] cfl)")
-    ax.set_title("Stability map, quick beta = 0 taper, 2.5 mm, %.0f cm of shortening\n"
-                 "green stable, orange drift (alpha off by > %g deg or v_rms/V by > 25 %%), "
-                 "red blow-up (stopped); labels: alpha (deg); x: quasi-static warning"
-                 % (100 * a.shortening, a.tol_alpha), fontsize=8)
+    ax.set_title("Stability map, quick beta = 0 taper, 2.5 mm, %.0f cm: green stable, orange drift\n"
+                 "(alpha off by > %g deg or v_rms/V by > 25 %%), red blow-up (stopped); "
+                 "labels: alpha (deg); x: quasi-static warning" % (100 * a.shortening, a.tol_alpha),
+                 fontsize=8)
     ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(os.path.join(a.out, "stability.png"), dpi=130)

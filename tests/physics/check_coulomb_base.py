@@ -27,7 +27,7 @@ import sys
 import numpy as np
 
 import scenelib
-from sandsph.analysis.basal_friction import basal_friction, tilt_ramp_friction
+from sandsph.analysis.basal_friction import tilt_ramp_friction
 
 exe = sys.argv[1]
 scene = scenelib.os.path.join(scenelib.HERE, "tilting_table.ini")
@@ -36,20 +36,8 @@ d, base_top = 0.0025, 0.0075
 
 
 def measure(out):
-    alpha, N, T, bot, top = [], [], [], [], []
-    for path in scenelib.snapshots(out):
-        s = scenelib.load(path)
-        if int(s["attrs"].get("stage", 1)) != 1:
-            continue
-        soil = s["kind"] == 0
-        y, vx = s["position"][soil, 1], s["velocity"][soil, 0]
-        _, n, t, _ = basal_friction(y, s["stress"][soil], d, base_top)
-        alpha.append(float(s["attrs"]["gravity_tilt"]))
-        N.append(n)
-        T.append(t)
-        bot.append(vx[y < base_top + d].mean())
-        top.append(vx[y > y.max() - d].mean())
-    return tuple(map(np.array, (alpha, N, T, bot, top)))
+    ts = scenelib.tilting_table_series(out, d, base_top)
+    return ts["alpha"], ts["N"], ts["T"], ts["v_bottom"], ts["v_top"]
 
 
 last = {}

@@ -23,7 +23,7 @@ import sys
 import numpy as np
 
 import scenelib
-from sandsph.analysis.basal_friction import basal_friction, tilt_ramp_friction
+from sandsph.analysis.basal_friction import tilt_ramp_friction
 
 exe = sys.argv[1]
 scene = scenelib.os.path.join(scenelib.HERE, "tilting_table.ini")
@@ -43,17 +43,8 @@ cases = [  # (what, sets, spacing, expected band friction)
 ]
 for what, sets, d, want in cases:
     out = scenelib.run(exe, scene, sets=sets + ["run.end_time=0.45"])
-    A, N, T = [], [], []
-    for path in scenelib.snapshots(out):
-        s = scenelib.load(path)
-        if int(s["attrs"].get("stage", 1)) != 1:
-            continue
-        soil = s["kind"] == 0
-        _, n, t, _ = basal_friction(s["position"][soil, 1], s["stress"][soil], d, base_top)
-        A.append(float(s["attrs"]["gravity_tilt"]))
-        N.append(n)
-        T.append(t)
-    A, N, T = map(np.array, (A, N, T))
+    ts = scenelib.tilting_table_series(out, d, base_top)
+    A, N, T = ts["alpha"], ts["N"], ts["T"]
     n_ref = N[0] * np.cos(np.radians(A)) / math.cos(math.radians(A[0]))
     fb, onset, n = tilt_ramp_friction(A, N, T, n_ref)
     rep.check(np.isfinite(fb) and n >= 5 and abs(fb - want) < 0.5,

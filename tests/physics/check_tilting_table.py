@@ -21,7 +21,7 @@ import sys
 import numpy as np
 
 import scenelib
-from sandsph.analysis.basal_friction import basal_friction, tilt_ramp_friction
+from sandsph.analysis.basal_friction import tilt_ramp_friction
 
 exe = sys.argv[1]
 scene = scenelib.os.path.join(scenelib.HERE, "tilting_table.ini")
@@ -29,22 +29,10 @@ rep = scenelib.Report("tilting-table")
 d, base_top = 0.0025, 0.0075
 tilt0, rate, tmax = 20.0, 40.0, 38.0
 out = scenelib.run(exe, scene)
-alpha, N, T, vx = [], [], [], []
-tilt_err = 0.0
-for path in scenelib.snapshots(out):
-    s = scenelib.load(path)
-    if int(s["attrs"].get("stage", 1)) != 1:
-        continue
-    soil = s["kind"] == 0
-    _, n, t, _ = basal_friction(s["position"][soil, 1], s["stress"][soil], d, base_top)
-    # the tilt applied (snapshot attribute) must be the ramp of the config
-    a = float(s["attrs"]["gravity_tilt"])
-    tilt_err = max(tilt_err, abs(a - min(tilt0 + rate * float(s["attrs"]["time"]), tmax)))
-    alpha.append(a)
-    N.append(n)
-    T.append(t)
-    vx.append(float(s["velocity"][soil, 0].mean()))
-alpha, N, T, vx = map(np.array, (alpha, N, T, vx))
+ts = scenelib.tilting_table_series(out, d, base_top)
+alpha, N, T, vx = ts["alpha"], ts["N"], ts["T"], ts["v_mean"]
+# the tilt applied (snapshot attribute) must be the ramp of the config
+tilt_err = float(np.max(np.abs(alpha - np.minimum(tilt0 + rate * ts["time"], tmax))))
 rep.check(tilt_err < 1e-9, "snapshot gravity_tilt = tilt + tilt_rate t (capped at tilt_max) "
           "to %.1e deg" % tilt_err)
 ang = np.degrees(np.arctan2(np.abs(T), N))

@@ -50,6 +50,32 @@ def load(path):
     return d
 
 
+def tilting_table_series(out, spacing, base_top):
+    """Per push snapshot of a tilting-table run: the tilt applied (deg),
+    the base's N and T (sandsph.analysis.basal_friction, soil within 2
+    spacings of the base), the mean x velocity of the bottom row, of the
+    top row and of all soil, and the push time. Returns a dict of numpy arrays."""
+    from sandsph.analysis.basal_friction import basal_friction
+    keys = ("alpha", "N", "T", "v_bottom", "v_top", "v_mean", "time")
+    acc = {k: [] for k in keys}
+    for path in snapshots(out):
+        s = load(path)
+        if int(s["attrs"].get("stage", 1)) != 1:
+            continue
+        soil = s["kind"] == 0
+        y, vx = s["position"][soil, 1], s["velocity"][soil, 0]
+        _, n, t, _ = basal_friction(y, s["stress"][soil], spacing, base_top)
+        acc["alpha"].append(float(s["attrs"]["gravity_tilt"]))
+        acc["N"].append(n)
+        acc["T"].append(t)
+        bottom = y < base_top + spacing
+        acc["v_bottom"].append(vx[bottom].mean() if bottom.any() else float("nan"))
+        acc["v_top"].append(vx[y > y.max() - spacing].mean())
+        acc["v_mean"].append(float(vx.mean()))
+        acc["time"].append(float(s["attrs"]["time"]))
+    return {k: np.array(v) for k, v in acc.items()}
+
+
 class Report:
     def __init__(self, name):
         self.name, self.passed, self.failed = name, 0, 0

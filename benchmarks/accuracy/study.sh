@@ -7,7 +7,7 @@
 #   RANKS=1 EXE=build/src/sandsph benchmarks/accuracy/study.sh SECTION...
 # Sections: taper_dx taper_dx_fine shortening_dx taper_changes taper_coulomb
 # taper_long spoint_long_dx taper_series_fine taper_weak_fine taper_changes2
-# taper_av2_cfl
+# taper_av2_cfl qs_auto
 # (see below). Wall times
 # are printed and kept in runs/accuracy/<name>/timings.json.
 set -euo pipefail
@@ -88,6 +88,20 @@ for what in "${@:-taper_dx}"; do
     run spoint_long_dx0.00125_quick config/spoint_long_paper.ini "${Q[@]}"
     run spoint_long_weak_dx0.00125_quick config/spoint_long_weak_paper.ini "${Q[@]}" \
         --set material.weak_base.young=2e5 ;;
+  qs_auto)   # [run] quasi_static = auto against 4x smaller V and 4x larger E (all targets / 4),
+    # and a 2.8x faster choice (targets x 2), at 2.5 mm from the paper's E (issue 13)
+    A=(--set run.quasi_static=auto --set material.quartz_sand.young=5e6)
+    R=(--set run.quasi_static_strain=0.001 --set run.quasi_static_kinetic=0.05
+       --set run.quasi_static_inertial=0.00075)
+    F=(--set run.quasi_static_strain=0.008 --set run.quasi_static_kinetic=0.4
+       --set run.quasi_static_inertial=0.006)
+    for sc in taper:$taper spoint:config/spoint_quick.ini \
+              backstop1_15:"config/backstop_type1_15_quick.ini --set run.shortening=0.08"; do
+      name=${sc%%:*}; args=(${sc#*:})
+      run "qs_${name}_auto" "${args[@]}" "${A[@]}"
+      run "qs_${name}_fast" "${args[@]}" "${A[@]}" "${F[@]}"
+      run "qs_${name}_ref" "${args[@]}" "${A[@]}" "${R[@]}"
+    done ;;
   *) echo "unknown section $what"; exit 2 ;;
   esac
 done

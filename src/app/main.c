@@ -191,6 +191,10 @@ int main(int argc, char **argv) {
               SANDSPH_GIT_VERSION, cfg.name, scene, (long long)sim.n_soil_global,
               (long long)sim.n_wall_global, cfg.spacing, sim.h, sim.nranks,
               omp_get_max_threads(), sim.grid.ncx, sim.grid.ncy);
+  char qs_line[512];
+  for (int l = 0, len; (len = config_quasi_static_describe(&cfg, l, qs_line, sizeof qs_line)) >= 0;
+       l++)
+    if (len > 0) sph_message("%s", qs_line);
   if (check_only) {
     sph_message("scene is valid");
     simulation_free(&sim);

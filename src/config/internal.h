@@ -46,6 +46,7 @@ void cfg_suggest_consider(const char *word, const char *cand, const char **best,
 void cfg_value_format(const struct config_key *k, const void *base, char *buf, size_t n);
 void cfg_load_check_required(struct load_state *st, int sec, int inst);
 void cfg_load_check_consistency(struct load_state *st);
+void cfg_quasi_static_choose(struct load_state *st);
 void cfg_load_error(struct load_state *st, int where, const char *section, const char *key,
                     const char *fmt, ...) __attribute__((format(printf, 5, 6)));
 void cfg_load_key_warning(struct load_state *st, int sec, int inst, const char *key,

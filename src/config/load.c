@@ -912,6 +912,7 @@ static int load_stream(struct sph_config *cfg, FILE *file, int open_errno, const
       sph_error("output dir too long"); /* cannot happen: name is short */
     snprintf(cfg->output_dir, sizeof cfg->output_dir, "output/%s", cfg->name);
   }
+  if (st.nerrors == 0) cfg_quasi_static_choose(&st);
   cfg_load_check_consistency(&st);
   if (st.err) fflush(st.err);
   return st.nerrors;

@@ -39,6 +39,8 @@
 
 static const struct config_enum_name qs_check_names[] = {
     {"off", sph_qs_off}, {"warn", sph_qs_warn}, {"stop", sph_qs_stop}, {NULL, 0}};
+static const struct config_enum_name qs_mode_names[] = {
+    {"off", sph_qs_given}, {"auto", sph_qs_auto}, {NULL, 0}};
 static const struct config_enum_name wall_stress_names[] = {
     {"diagonal", sph_wall_stress_diagonal},
     {"isotropic", sph_wall_stress_isotropic},
@@ -96,6 +98,24 @@ static const struct config_key run_keys[] = {
      .doc = "limit on the inertial number gamma_rms dx sqrt(rho/p) (series.csv inertial; "
             "the quick taper 0.003-0.0045, S-point 0.003, stable wedge 0.007, the taper at "
             "4x its wall speed 0.013-0.015)"},
+    {.name = "quasi_static", ENUM(qs_mode_names), .unit = "", .def = "off",
+     .offset = CFG(qs_mode),
+     .doc = "auto: soften every soil material's young and speed up every mobile wall, "
+            "each by one factor, to the targets below, from the soil's thickness H and "
+            "base stress rho g H (docs/performance.md#quasi-static-auto); off: the "
+            "file's E and V"},
+    {.name = "quasi_static_strain", DOUBLE, .unit = "-", .def = "0.004", IN_OC(0, 0.05),
+     .offset = CFG(qs_strain),
+     .doc = "auto: elastic strain rho g H / E of the softest soil under its weight "
+            "(E is never raised above the file's)"},
+    {.name = "quasi_static_kinetic", DOUBLE, .unit = "-", .def = "0.2", IN_OC(0, 1),
+     .offset = CFG(qs_kinetic),
+     .doc = "auto: kinetic over elastic energy rho V^2 E / (rho g H)^2 of soil moving at "
+            "the wall speed (E of the stiffest soil)"},
+    {.name = "quasi_static_inertial", DOUBLE, .unit = "-", .def = "0.003", IN_OC(0, 0.1),
+     .offset = CFG(qs_inertial),
+     .doc = "auto: inertial number (V/H) dx sqrt(rho/(rho g H)); the wall speed is the "
+            "lower of this bound and the kinetic one"},
 };
 
 static const struct config_key domain_keys[] = {

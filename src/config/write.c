@@ -41,6 +41,9 @@ static void section_write(const struct sph_config *cfg, int sec, int inst,
 int config_write_resolved(const struct sph_config *cfg, FILE *out) {
   fprintf(out, "; sandsph configuration, resolved (defaults filled in)\n");
   fprintf(out, "; from %s\n", cfg->source);
+  char line[512]; /* what quasi_static = auto chose, for the snapshots' config attribute */
+  for (int l = 0, len; (len = config_quasi_static_describe(cfg, l, line, sizeof line)) >= 0; l++)
+    if (len > 0) fprintf(out, "; %s\n", line);
   for (int s = 0; s < config_nsections; s++) {
     if (!config_sections[s].instance) {
       section_write(cfg, s, 0, out);

@@ -7,6 +7,7 @@ foreach t : [
     ['tilting-table', 'check_tilting_table.py', []],
     ['coulomb-base', 'check_coulomb_base.py', []],
     ['quasi-static', 'check_quasi_static.py', []],
+    ['quasi-static-auto', 'check_quasi_static_auto.py', []],
     ['dp-match', 'check_dp_match.py', []],
     ['stability-boundary', 'check_stability_boundary.py', []],
     ['determinism', 'check_determinism.py', []],

@@ -34,6 +34,18 @@ enum sph_slip { sph_slip_noslip = 0, sph_slip_freeslip = 1, sph_slip_coulomb = 2
 enum sph_wall_stress { sph_wall_stress_diagonal = 0, sph_wall_stress_isotropic = 1 };
 enum sph_wall_side { sph_wall_side_left = 0, sph_wall_side_right = 1 };
 enum sph_qs_check { sph_qs_off = 0, sph_qs_warn = 1, sph_qs_stop = 2 };
+enum sph_qs_mode { sph_qs_given = 0, sph_qs_auto = 1 };
+
+/* What [run] quasi_static = auto chose (src/config/quasi_static.c). */
+struct sph_qs_choice {
+  int applied;
+  double thickness, density, stress; /* H (m), rho (kg/m^3), rho g H (Pa) */
+  double young_in, young, young_factor; /* softest used material's E, Pa */
+  double speed_in, speed, speed_factor; /* fastest wall's speed, m/s */
+  const char *speed_bound;           /* "kinetic" or "inertial" */
+  double strain, kinetic, inertial;  /* the three numbers as chosen */
+  double steps;                      /* push steps for the shortening, about */
+};
 
 /* [material.NAME] */
 struct sph_material_config {
@@ -166,6 +178,10 @@ struct sph_config {
   int qs_check;                /* [run] quasi_static_check: enum sph_qs_check */
   double qs_max_kinetic_ratio; /* [run] max_kinetic_ratio: kinetic / elastic energy */
   double qs_max_inertial;      /* [run] max_inertial_number */
+  int qs_mode;                 /* [run] quasi_static: enum sph_qs_mode */
+  double qs_strain;            /* [run] quasi_static_strain: rho g H / E */
+  double qs_kinetic;           /* [run] quasi_static_kinetic: rho V^2 E / (rho g H)^2 */
+  double qs_inertial;          /* [run] quasi_static_inertial: (V/H) dx sqrt(rho/(rho g H)) */
 
   int nmaterials, nregions, nwalls;
   struct sph_material_config materials[SPH_MAX_MATERIALS];
@@ -183,6 +199,7 @@ struct sph_config {
   int wall_where[SPH_MAX_WALLS][SPH_CONFIG_MAX_SECTION_KEYS];
   int noverrides;
   char override_text[SPH_CONFIG_MAX_OVERRIDES][SPH_CONFIG_OVERRIDE_MAX];
+  struct sph_qs_choice qs_choice; /* derived by config_load */
 };
 
 /* Parses `path` applying the `--set section.key=value` overrides in order.
@@ -201,6 +218,10 @@ int config_load_text(struct sph_config *cfg, const char *text, const char *sourc
  * limits, [output], [checkpoint], [parallel], [time]: a run that blew up
  * may continue with a smaller time step); returns their number. */
 int config_diff(const struct sph_config *a, const struct sph_config *b, char *report, size_t n);
+
+/* Line `line` (0, 1, ...) of what quasi_static = auto chose, into buf;
+ * returns 0 for an empty line, < 0 after the last, the length otherwise. */
+int config_quasi_static_describe(const struct sph_config *cfg, int line, char *buf, size_t n);
 
 /* Writes every key with its resolved value (defaults filled in) as INI. */
 int config_write_resolved(const struct sph_config *cfg, FILE *out);

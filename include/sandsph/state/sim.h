@@ -118,7 +118,8 @@ struct sph_sim {
   double imbalance;     /* last measured max/mean cost - 1 */
   int balance_due;      /* a load-balance check waits for the next rebuild */
   int mpi_thread_level; /* MPI_Init_thread provided level */
-  char *task_deps;      /* dependency tokens of the task blocks */
+  long *task_flags;     /* per block: the step whose pass last finished (parallel/step.c) */
+  long task_epoch;
   double (*task_maxima)[4]; /* per task block: displacement^2 (walls before their
                              * move), v^2, a^2, displacement^2 (walls moved) */
   size_t *task_bad;     /* per task block: first particle that blew up, or SIZE_MAX */

@@ -7,7 +7,7 @@
 #   RANKS=1 EXE=build/src/sandsph benchmarks/accuracy/study.sh SECTION...
 # Sections: taper_dx taper_dx_fine shortening_dx taper_changes taper_coulomb
 # taper_long spoint_long_dx taper_series_fine taper_weak_fine taper_changes2
-# taper_av2_cfl qs_auto
+# taper_av2_cfl qs_auto spoint_dx
 # (see below). Wall times
 # are printed and kept in runs/accuracy/<name>/timings.json.
 set -euo pipefail
@@ -101,6 +101,11 @@ for what in "${@:-taper_dx}"; do
       run "qs_${name}_auto" "${args[@]}" "${A[@]}"
       run "qs_${name}_fast" "${args[@]}" "${A[@]}" "${F[@]}"
       run "qs_${name}_ref" "${args[@]}" "${A[@]}" "${R[@]}"
+    done ;;
+  spoint_dx)   # the S-point under quasi_static = auto at finer spacings (the speed-accuracy chart)
+    for dx in 0.00125; do   # 1.875 mm does not divide the 5 mm film
+      run "qs_spoint_auto_dx$dx" config/spoint_quick.ini --set particles.spacing=$dx \
+          --set run.quasi_static=auto --set material.quartz_sand.young=5e6
     done ;;
   *) echo "unknown section $what"; exit 2 ;;
   esac

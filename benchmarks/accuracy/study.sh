@@ -95,11 +95,18 @@ for what in "${@:-taper_dx}"; do
        --set run.quasi_static_inertial=0.00075)
     F=(--set run.quasi_static_strain=0.008 --set run.quasi_static_kinetic=0.4
        --set run.quasi_static_inertial=0.006)
+    M=(--set run.quasi_static_strain=0.002 --set run.quasi_static_kinetic=0.1
+       --set run.quasi_static_inertial=0.0015)   # targets / 2: 2.8x the steps of auto
     for sc in taper:$taper spoint:config/spoint_quick.ini \
-              backstop1_15:"config/backstop_type1_15_quick.ini --set run.shortening=0.08"; do
+              backstop1_15:config/backstop_type1_15_quick.ini; do
       name=${sc%%:*}; args=(${sc#*:})
       run "qs_${name}_auto" "${args[@]}" "${A[@]}"
       run "qs_${name}_fast" "${args[@]}" "${A[@]}" "${F[@]}"
+      run "qs_${name}_mid" "${args[@]}" "${A[@]}" "${M[@]}"
+    done
+    for sc in taper:$taper spoint:config/spoint_quick.ini \
+              backstop1_15:config/backstop_type1_15_quick.ini; do
+      name=${sc%%:*}; args=(${sc#*:})
       run "qs_${name}_ref" "${args[@]}" "${A[@]}" "${R[@]}"
     done ;;
   spoint_dx)   # the S-point under quasi_static = auto at finer spacings (the speed-accuracy chart)

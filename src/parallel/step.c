@@ -18,12 +18,15 @@
 void step_init(struct sph_sim *s) {
   s->task_flags = sph_calloc(2 * ((size_t)s->grid.ncx + 2), sizeof *s->task_flags);
   s->task_epoch = 0;
+  s->task_cols = sph_calloc((size_t)s->grid.ncx + 2, sizeof *s->task_cols);
   s->task_maxima = sph_calloc((size_t)s->grid.ncx + 1, sizeof *s->task_maxima);
   s->task_bad = sph_calloc((size_t)s->grid.ncx + 1, sizeof *s->task_bad);
 }
 
 void step_free(struct sph_sim *s) {
   free(s->task_flags);
+  free(s->task_cols);
+  s->task_cols = NULL;
   free(s->task_maxima);
   free(s->task_bad);
   s->task_flags = NULL;
@@ -101,13 +104,39 @@ static void flag_wait(const long *f, long ep) {
   }
 }
 
-/* Particle range of task block k (blocks of owned cell columns). */
-static void block_range(const struct sph_sim *s, int k, int nb, size_t *b, size_t *e) {
+/* Column bounds of the blocks: about equal particle counts (a wedge piles
+ * up near the mobile wall and the columns behind it empty), at least one
+ * column each, so that a block touches only its two neighbours. The
+ * bounds change no result: every particle is computed the same way in
+ * whichever block it is. */
+static void block_bounds(struct sph_sim *s, int nb) {
   const struct sph_grid *g = &s->grid;
   const int ncol = g->col_hi - g->col_lo;
-  const int c0 = (int)((long)k * ncol / nb), c1 = (int)((long)(k + 1) * ncol / nb);
-  *b = g->cell_start[(c0 + 1) * g->ncy];
-  *e = g->cell_start[(c1 + 1) * g->ncy];
+  const size_t base = g->cell_start[g->ncy];
+  const size_t total = g->cell_start[(size_t)(ncol + 1) * g->ncy] - base;
+  int *c = s->task_cols;
+  c[0] = 0;
+  c[nb] = ncol;
+  for (int k = 1; k < nb; k++) {
+    const size_t want = base + total * (size_t)k / (size_t)nb;
+    int lo = c[k - 1] + 1, hi = ncol - (nb - k);
+    while (lo < hi) { /* the first column boundary at or past `want` */
+      const int mid = lo + (hi - lo) / 2;
+      if (g->cell_start[(size_t)(mid + 1) * g->ncy] >= want)
+        hi = mid;
+      else
+        lo = mid + 1;
+    }
+    c[k] = lo;
+  }
+}
+
+/* Particle range of block k (owned cell columns task_cols[k] .. [k+1]). */
+static void block_range(const struct sph_sim *s, int k, int nb, size_t *b, size_t *e) {
+  (void)nb;
+  const struct sph_grid *g = &s->grid;
+  *b = g->cell_start[(size_t)(s->task_cols[k] + 1) * g->ncy];
+  *e = g->cell_start[(size_t)(s->task_cols[k + 1] + 1) * g->ncy];
 }
 
 static int task_block_count(const struct sph_sim *s) {
@@ -203,6 +232,7 @@ void step_advance(struct sph_sim *s) {
   } else {
   halo_post(s, halo_state);
   t_halo += MPI_Wtime() - t0;
+  block_bounds(s, nb);
   const long ep = ++s->task_epoch;
   long *f_ext = s->task_flags, *f_rates = f_ext + nb, *f_state = f_rates + nb,
        *f_walls = f_state + 1;

@@ -120,6 +120,7 @@ struct sph_sim {
   int mpi_thread_level; /* MPI_Init_thread provided level */
   long *task_flags;     /* per block: the step whose pass last finished (parallel/step.c) */
   long task_epoch;
+  int *task_cols;       /* per block: its first owned column (nb + 1 bounds) */
   double (*task_maxima)[4]; /* per task block: displacement^2 (walls before their
                              * move), v^2, a^2, displacement^2 (walls moved) */
   size_t *task_bad;     /* per task block: first particle that blew up, or SIZE_MAX */

@@ -8,6 +8,10 @@ test_env.set('OMPI_ALLOW_RUN_AS_ROOT', '1')
 test_env.set('OMPI_ALLOW_RUN_AS_ROOT_CONFIRM', '1')
 test_env.set('OMPI_MCA_rmaps_base_oversubscribe', '1')
 test_env.set('OMP_NUM_THREADS', '1')
+# Where an OpenCL ICD (pocl) is installed, hwloc's OpenCL plugin in mpiexec
+# takes SIGUSR1 and mpiexec stops forwarding it (docs/cluster.md); the
+# signal tests test sandsph, not that.
+test_env.set('HWLOC_COMPONENTS', '-opencl')
 test_env.set('OMP_WAIT_POLICY', 'passive')      # oversubscribed ranks must not spin
 test_env.set('OMPI_MCA_mpi_yield_when_idle', '1')
 test_env.set('PYTHONDONTWRITEBYTECODE', '1')

@@ -7,7 +7,7 @@
 #   RANKS=1 EXE=build/src/sandsph benchmarks/accuracy/study.sh SECTION...
 # Sections: taper_dx taper_dx_fine shortening_dx taper_changes taper_coulomb
 # taper_long spoint_long_dx taper_series_fine taper_weak_fine taper_changes2
-# taper_av2_cfl qs_auto spoint_dx
+# taper_av2_cfl qs_auto spoint_dx spoint_weak_freeslip
 # (see below). Wall times
 # are printed and kept in runs/accuracy/<name>/timings.json.
 set -euo pipefail
@@ -114,6 +114,9 @@ for what in "${@:-taper_dx}"; do
       run "qs_spoint_auto_dx$dx" config/spoint_quick.ini --set particles.spacing=$dx \
           --set run.quasi_static=auto --set material.quartz_sand.young=5e6
     done ;;
+  spoint_weak_freeslip)   # is the weak-base retro slope steepened by the no-slip mobile wall?
+    run spoint_long_weak_auto_dx0.00125_wallfreeslip config/spoint_long_weak_paper.ini \
+        --set run.quasi_static=auto --set wall.mobile.slip=freeslip ;;
   *) echo "unknown section $what"; exit 2 ;;
   esac
 done

@@ -15,7 +15,8 @@ of the job (mpiexec and the ranks), SIGKILL KillWait (30) s later;
 `--signal=SIG@T` the job steps only (not mpiexec's ranks on the first
 node), `scancel -f -s SIG` every process.
 
-Cases (stable_wedge_quick, 3000 push steps; each must end with a complete
+Cases (stable_wedge_quick, 12000 push steps (3000 ran out before a
+forwarded signal arrived once the step got fast); each must end with a complete
 checkpoint of the stop step, no .tmp, and continue bit for bit):
   usr1     kill -USR1 mpiexec: exit 0                    (passes now)
   usr2     kill -USR2 mpiexec: exit 0                    (fails: killed by SIGUSR2)
@@ -51,7 +52,7 @@ import rellib
 
 exe = sys.argv[1]
 rep = rellib.Report("signals")
-ARGS = ["--max-steps", "3000"] + rellib.sets("output.series_interval=50",
+ARGS = ["--max-steps", "12000"] + rellib.sets("output.series_interval=50",
                                                          "output.snapshot_time=0.02")
 GEO_ARGS = ["--max-steps", "50"] + rellib.sets(
     "output.series_interval=50", "geostatic.ke_tol=0", "geostatic.max_steps=30000")

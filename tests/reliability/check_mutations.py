@@ -328,5 +328,7 @@ rep.check(not failures, "every mutant: no crash, no hang, exit 2 only with locat
           % (stats["valid"], stats["refused"], stats["ran"], len(failures),
              sum(1 for f in failures if f[3]), sum(1 for f in failures if not f[3])))
 elapsed = time.time() - t0
-rep.check(elapsed < 120, "the mutation test took %.0f s (< 120 s on 2 cores)" % elapsed)
+# 45-60 s alone on 2 cores; 123 s was seen beside a full test suite and a
+# long run: the bound is for a runaway mutant, not a benchmark
+rep.check(elapsed < 300, "the mutation test took %.0f s (< 300 s; 45-60 s alone on 2 cores)" % elapsed)
 rep.finish()

@@ -223,6 +223,11 @@ def main():
                     if r.get("spacing") else "C0", mfc="none" if not r.get("pareto") else None)
             ax.annotate(label(r), (r["seconds_at_rate"], r["error"]), fontsize=7, xytext=(4, 3),
                         textcoords="offset points")
+        refrow = next((r for r in rows if r["run"] == ref and r["status"] == "ok"), None)
+        if refrow is not None:
+            ax.plot(refrow["seconds_at_rate"], 0.0, "k*", ms=11, label="reference (error 0)")
+            ax.annotate(label(refrow), (refrow["seconds_at_rate"], 0.0), fontsize=7, xytext=(4, 3),
+                        textcoords="offset points")
         fr = [r for r in front if r["run"] != ref]
         if fr:
             ax.plot([r["seconds_at_rate"] for r in fr], [r["error"] for r in fr], "k--", lw=0.8,
@@ -233,7 +238,8 @@ def main():
         ax.set_ylabel("error, degrees" if ax is not axes[2] else "error")
         ax.set_title(title, fontsize=10)
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=8, loc="upper right")
+        ax.legend(fontsize=8, loc="lower left")
+        ax.set_ylim(bottom=-0.05 * ax.get_ylim()[1])
     fig.text(0.01, 0.01, "colour: Δ 2.5 (blue), 1.875 (orange), 1.25 (green), 0.83 mm (red); squares: "
              "quasi_static = auto; filled: on the Pareto front", fontsize=8)
     fig.tight_layout(rect=(0, 0.03, 1, 1))

@@ -93,9 +93,10 @@ static int bad_usage(const char *msg, const char *arg) {
 int main(int argc, char **argv) {
   control_install_signal_handlers(); /* before anything else: no signal is lost */
   int provided;
-  /* SERIALIZED: halo messages are completed inside OpenMP tasks, one at a
-   * time (their tasks share a dependency token). SANDSPH_NO_TASKS=1 asks for
-   * FUNNELED, which runs each step as plain parallel loops (for comparison). */
+  /* SERIALIZED: the halo messages are completed by the main thread inside
+   * the step's parallel region (parallel/step.c). SANDSPH_NO_TASKS=1 asks
+   * for FUNNELED, which runs each step as plain parallel loops (for
+   * comparison). */
   MPI_Init_thread(&argc, &argv, getenv("SANDSPH_NO_TASKS") ? MPI_THREAD_FUNNELED : MPI_THREAD_SERIALIZED, &provided);
   if (argc < 2) return bad_usage("missing command", NULL);
   const char *cmd = argv[1];

@@ -221,8 +221,8 @@ static const struct config_key parallel_keys[] = {
             "0 = keep the initial split"},
     {.name = "task_blocks", INT, .unit = "", .def = "0", IN(0, 4096),
      .offset = CFG(task_blocks),
-     .doc = "OpenMP tasks per pass on each rank (blocks of cell columns); 0 = "
-            "4 per thread, at most one column each"},
+     .doc = "blocks of cell columns per rank, each owned by one thread for every pass; 0 = "
+            "4 per thread, at least one column each"},
 };
 
 /* [geostatic] method: without hypre at build time `implicit` is not a

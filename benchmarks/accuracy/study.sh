@@ -115,6 +115,10 @@ for what in "${@:-taper_dx}"; do
           --set run.quasi_static=auto --set material.quartz_sand.young=5e6
     done ;;
   spoint_weak_freeslip)   # is the weak-base retro slope steepened by the no-slip mobile wall?
+    for slip in noslip freeslip; do   # quick, 2.5 mm (both with the thin-film fix)
+      run "spoint_long_weak_quick_wall$slip" config/spoint_long_weak_quick.ini \
+          --set wall.mobile.slip=$slip
+    done
     run spoint_long_weak_auto_dx0.00125_wallfreeslip config/spoint_long_weak_paper.ini \
         --set run.quasi_static=auto --set wall.mobile.slip=freeslip ;;
   *) echo "unknown section $what"; exit 2 ;;

@@ -132,8 +132,7 @@ static void block_bounds(struct sph_sim *s, int nb) {
 }
 
 /* Particle range of block k (owned cell columns task_cols[k] .. [k+1]). */
-static void block_range(const struct sph_sim *s, int k, int nb, size_t *b, size_t *e) {
-  (void)nb;
+static void block_range(const struct sph_sim *s, int k, size_t *b, size_t *e) {
   const struct sph_grid *g = &s->grid;
   *b = g->cell_start[(size_t)(s->task_cols[k] + 1) * g->ncy];
   *e = g->cell_start[(size_t)(s->task_cols[k + 1] + 1) * g->ncy];
@@ -204,7 +203,8 @@ static void block_finish(struct sph_sim *s, size_t b, size_t e, double t_new, do
 void step_advance(struct sph_sim *s) {
   struct sph_particles *p = &s->p;
   const int nb = task_block_count(s);
-  const int mpi_in_tasks = s->mpi_thread_level >= MPI_THREAD_SERIALIZED;
+  /* SANDSPH_NO_TASKS=1 starts MPI FUNNELED (app/main.c): the passes in sequence */
+  const int owned_blocks = s->mpi_thread_level >= MPI_THREAD_SERIALIZED;
   double (*mx)[4] = s->task_maxima;
   size_t *bad = s->task_bad;
   double t_halo = 0.0;
@@ -212,7 +212,7 @@ void step_advance(struct sph_sim *s) {
   s->dt = timestep_compute(s);
   /* the time at the end of the step, as the update below makes it */
   const double t_new = s->stage == sph_stage_push ? s->time + s->dt : s->time;
-  if (!mpi_in_tasks) { /* MPI only from the main thread: stages in sequence */
+  if (!owned_blocks) { /* the passes in sequence, each a parallel loop */
     const size_t b = sim_owned_begin(s), e = sim_owned_end(s);
     halo_exchange(s, halo_state);
     double t1 = MPI_Wtime();
@@ -253,7 +253,7 @@ void step_advance(struct sph_sim *s) {
         const int edge = k == 0 || k == nb - 1;
         if (edge != (pass == 0)) continue;
         if (edge) flag_wait(f_state, ep);
-        block_range(s, k, nb, &b, &e);
+        block_range(s, k, &b, &e);
         walls_extrapolate(s, b, e);
         artificial_stress_compute(s, b, e);
         sph_rates_prepare(s, b, e);
@@ -276,14 +276,14 @@ void step_advance(struct sph_sim *s) {
     for (int k = k0; k < k1; k++) { /* a block's rates read its neighbours' pair data */
       if (k > 0) flag_wait(&f_ext[k - 1], ep);
       if (k + 1 < nb) flag_wait(&f_ext[k + 1], ep);
-      block_range(s, k, nb, &b, &e);
+      block_range(s, k, &b, &e);
       sph_rates_compute(s, b, e);
       flag_set(&f_rates[k], ep);
     }
     for (int k = k0; k < k1; k++) { /* the update waits until the neighbours have read */
       if (k > 0) flag_wait(&f_rates[k - 1], ep);
       if (k + 1 < nb) flag_wait(&f_rates[k + 1], ep);
-      block_range(s, k, nb, &b, &e);
+      block_range(s, k, &b, &e);
       s->integrator->advance(s, b, e);
       block_finish(s, b, e, t_new, mx[k], &bad[k]);
     }

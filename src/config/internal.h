@@ -47,6 +47,8 @@ void cfg_value_format(const struct config_key *k, const void *base, char *buf, s
 void cfg_load_check_required(struct load_state *st, int sec, int inst);
 void cfg_load_check_consistency(struct load_state *st);
 void cfg_quasi_static_choose(struct load_state *st);
+/* The fastest wall speed of the file, m/s (0: no mobile wall). */
+double cfg_wall_speed_max(const struct sph_config *cfg);
 void cfg_load_error(struct load_state *st, int where, const char *section, const char *key,
                     const char *fmt, ...) __attribute__((format(printf, 5, 6)));
 void cfg_load_key_warning(struct load_state *st, int sec, int inst, const char *key,

@@ -48,13 +48,6 @@ static int material_used(const struct sph_config *cfg, int m) {
   return 0;
 }
 
-static double wall_speed_max(const struct sph_config *cfg) {
-  double v = 0.0;
-  for (int w = 0; w < cfg->nwalls; w++)
-    v = fmax(v, hypot(cfg->walls[w].velocity[0], cfg->walls[w].velocity[1]));
-  return v;
-}
-
 void cfg_quasi_static_choose(struct load_state *st) {
   struct sph_config *cfg = st->cfg;
   struct sph_qs_choice *q = &cfg->qs_choice;
@@ -87,7 +80,7 @@ void cfg_quasi_static_choose(struct load_state *st) {
   q->density = rho;
   q->stress = rho * cfg->gravity * H;
   q->young_in = e_min;
-  q->speed_in = wall_speed_max(cfg);
+  q->speed_in = cfg_wall_speed_max(cfg);
 
   /* E: softest used material at the strain target, never stiffer than given */
   const double e_target = q->stress / cfg->qs_strain;

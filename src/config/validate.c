@@ -109,6 +109,13 @@ static void load_check_box(struct load_state *st, const struct box_check *b,
                    b->domain[2], b->domain[3]);
 }
 
+double cfg_wall_speed_max(const struct sph_config *cfg) {
+  double v = 0.0; /* a wall with a velocity is a mobile one */
+  for (int w = 0; w < cfg->nwalls; w++)
+    v = fmax(v, hypot(cfg->walls[w].velocity[0], cfg->walls[w].velocity[1]));
+  return v;
+}
+
 void cfg_load_check_consistency(struct load_state *st) {
   struct sph_config *cfg = st->cfg;
   const int srun = cfg_section_index("run"), sdom = cfg_section_index("domain");
@@ -268,10 +275,7 @@ void cfg_load_check_consistency(struct load_state *st) {
   }
   /* Where the walls are at the end of the push, when the end is a
    * shortening: no wall may be driven out of the domain. */
-  double vmob = 0.0;
-  for (int i = 0; i < cfg->nwalls; i++)
-    if (cfg->walls[i].mobile) vmob = fmax(vmob, hypot(cfg->walls[i].velocity[0],
-                                                      cfg->walls[i].velocity[1]));
+  const double vmob = cfg_wall_speed_max(cfg);
   for (int i = 0; i < cfg->nwalls && b.ok && cfg->shortening > 0 && vmob > 0; i++) {
     const struct sph_wall_config *wl = &cfg->walls[i];
     if (!wl->mobile || !key_fine(st, swal, i, "velocity") || !key_fine(st, swal, i, "ramp_time"))

@@ -96,10 +96,14 @@ static void report_blow_up(struct sph_sim *s, size_t i) {
 static void flag_set(long *f, long ep) { __atomic_store_n(f, ep, __ATOMIC_RELEASE); }
 
 static void flag_wait(const long *f, long ep) {
-  for (int spins = 0; __atomic_load_n(f, __ATOMIC_ACQUIRE) < ep; spins++) {
-    if (spins > 2000) sched_yield(); /* an oversubscribed core: let the owner run */
+  for (int spins = 0; __atomic_load_n(f, __ATOMIC_ACQUIRE) < ep;) {
+    if (spins > 2000) {
+      sched_yield(); /* an oversubscribed core: let the owner run */
+      continue;
+    }
+    spins++;
 #if defined(__x86_64__) || defined(__i386__)
-    else __builtin_ia32_pause();
+    __builtin_ia32_pause();
 #endif
   }
 }

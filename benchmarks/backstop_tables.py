@@ -6,8 +6,9 @@ backstop spoint_long spoint_long_weak), or with --variant paper from the
 runs of the _paper.ini files (the 1.25 mm runs in runs/gallery, made with
 --set run.quasi_static=auto). Slopes: mean and standard deviation over
 the snapshots of the last 2 cm, by the analysis's 20-80 % height fit
-(alpha_p, alpha_r) and by the toe-crest chord (alpha_p_mean,
-alpha_r_mean; docs/analysis.md, "Which slope"); a run that is missing is
+(alpha_p, alpha_r), by the toe-crest chord (alpha_p_mean, alpha_r_mean)
+and by the toe tangent (alpha_p_tangent, alpha_r_tangent; docs/analysis.md,
+"Which slope"); a run that is missing is
 listed as not run. Prints markdown.
 
   PYTHONPATH=python benchmarks/backstop_tables.py [RUNS_DIR] [--variant quick|paper]
@@ -48,10 +49,14 @@ def effective_indenter(run_dir):
     return out[0], out[1], 1e4 * area[k] if k is not None else np.nan
 
 
+READINGS = (("fit", ""), ("chord", "_mean"), ("tangent", "_tangent"))
+
+
 def measured(run_dir, end=0.30, window=0.02):
-    """(mean, std) of alpha_p and alpha_r over [end - window, end], wall s,
-    and the shortening reached; a run that stopped early (a blow-up) is
-    measured over the last `window` it reached."""
+    """{reading: ((mean, std) of alpha_p, (mean, std) of alpha_r)} over
+    [end - window, end] for the three readings, wall s, and the shortening
+    reached; a run that stopped early (a blow-up) is measured over the last
+    `window` it reached."""
     _, rows, _ = ar.load_results(run_dir)
     sh = np.array([r["shortening"] for r in rows], float)
     if not len(sh):
@@ -59,18 +64,21 @@ def measured(run_dir, end=0.30, window=0.02):
     reached = float(sh.max())
     end = min(end, reached)
     sel = (sh <= end + 1e-4) & (sh >= end - window - 1e-4)
-    out = []
-    for k in ("alpha_p", "alpha_r", "alpha_p_mean", "alpha_r_mean"):
-        v = np.array([r.get(k, np.nan) for r in rows], float)[sel]
-        v = v[np.isfinite(v)]
-        out.append((float(v.mean()), float(v.std())) if len(v) else (np.nan, np.nan))
+    out = {}
+    for reading, suffix in READINGS:
+        pair = []
+        for k in ("alpha_p" + suffix, "alpha_r" + suffix):
+            v = np.array([r.get(k, np.nan) for r in rows], float)[sel]
+            v = v[np.isfinite(v)]
+            pair.append((float(v.mean()), float(v.std())) if len(v) else (np.nan, np.nan))
+        out[reading] = pair
     wall = np.nan
     tj = os.path.join(run_dir, "timings.json")
     if os.path.exists(tj):
         import json
         with open(tj) as fh:
             wall = json.load(fh).get("wall_s", np.nan)
-    return out[0], out[1], wall, end, out[2], out[3]
+    return out, wall, end
 
 
 def _diffs(label, d):
@@ -86,15 +94,16 @@ def main():
                      help="which scene files' runs: NAME_quick (default) or NAME_paper")
     args = ap_.parse_args()
     runs, var = args.runs, args.variant
-    allb = {"fit": ([], []), "chord": ([], [])}   # the backstops of both bases (not the S-points)
+    names = [r for r, _ in READINGS]
+    allb = {r: ([], []) for r in names}   # the backstops of both bases (not the S-points)
     for base, title in (("", "sand base, phi_b = 25.3 (paper Table 2)"),
                         ("_weak", "phi = 10 weak base (paper Table 3)")):
         print("\n%s, %s runs\n" % (title, var))
-        print("| indenter | α_p fit | α_p chord | α_p paper | α_r fit | α_r chord | α_r paper "
-              "| push wall time |")
-        print("|---|---|---|---|---|---|---|---|")
+        print("| indenter | α_p fit | α_p chord | α_p tangent | α_p paper | α_r fit | α_r chord "
+              "| α_r tangent | α_r paper | push wall time |")
+        print("|---|---|---|---|---|---|---|---|---|---|")
         keys = ["spoint"] + [(t, a) for t in (1, 2, 3) for a in (15, 30, 75)]
-        dp, dr, dpm, drm = [], [], [], []
+        diffs = {r: ([], []) for r in names}
         for key in keys:
             if key == "spoint":
                 name, label = "spoint_long%s_%s" % (base, var), "S-point (double length)"
@@ -106,35 +115,35 @@ def main():
             done = os.path.exists(os.path.join(d, "timings.json"))
             m = measured(d) if done else None
             if m is None:
-                print("| %s | not run | | %.1f | not run | | %.1f | |" % (label, pp, pr))
+                print("| %s | not run | | | %.1f | not run | | | %.1f | |" % (label, pp, pr))
                 continue
-            (ap, sp), (arr, sr_), wall, end, (apm, _), (arm, _) = m
+            sl, wall, end = m
             if end < 0.30 - 1e-3:
                 label += " (stopped at %.1f cm, slopes there)" % (100 * end)
                 wtxt = "–"
             else:
-                dp.append(ap - pp)
-                dr.append(arr - pr)
-                dpm.append(apm - pp)
-                drm.append(arm - pr)
-                if key != "spoint":
-                    allb["fit"][0].append(ap - pp)
-                    allb["fit"][1].append(arr - pr)
-                    allb["chord"][0].append(apm - pp)
-                    allb["chord"][1].append(arm - pr)
+                for r in names:
+                    diffs[r][0].append(sl[r][0][0] - pp)
+                    diffs[r][1].append(sl[r][1][0] - pr)
+                    if key != "spoint":
+                        allb[r][0].append(sl[r][0][0] - pp)
+                        allb[r][1].append(sl[r][1][0] - pr)
                 wtxt = "%.0f s" % wall
-            print("| %s | %.1f ± %.1f | %.1f | %.1f | %.1f ± %.1f | %.1f | %.1f | %s |"
-                  % (label, ap, sp, apm, pp, arr, sr_, arm, pr, wtxt))
-        if dp:
-            print("\nours − paper over the %d runs that reached 30 cm: fit: %s, %s; chord: %s, %s"
-                  % (len(dp), _diffs("α_p", dp), _diffs("α_r", dr), _diffs("α_p", dpm),
-                     _diffs("α_r", drm)))
+            (ap, sp), (arr, sr_) = sl["fit"]
+            print("| %s | %.1f ± %.1f | %.1f | %.1f | %.1f | %.1f ± %.1f | %.1f | %.1f | %.1f | %s |"
+                  % (label, ap, sp, sl["chord"][0][0], sl["tangent"][0][0], pp, arr, sr_,
+                     sl["chord"][1][0], sl["tangent"][1][0], pr, wtxt))
+        if diffs["fit"][0]:
+            print("\nours − paper over the %d runs that reached 30 cm: %s"
+                  % (len(diffs["fit"][0]), "; ".join(
+                      "%s: %s, %s" % (r, _diffs("α_p", diffs[r][0]), _diffs("α_r", diffs[r][1]))
+                      for r in names)))
     n = len(allb["fit"][0])
     if n:
         print("\nthe %d backstop runs of both bases that reached 30 cm (not the S-points), ours − "
-              "paper: fit: %s, %s; chord: %s, %s"
-              % (n, _diffs("α_p", allb["fit"][0]), _diffs("α_r", allb["fit"][1]),
-                 _diffs("α_p", allb["chord"][0]), _diffs("α_r", allb["chord"][1])))
+              "paper: %s" % (n, "; ".join("%s: %s, %s" % (r, _diffs("α_p", allb[r][0]),
+                                                           _diffs("α_r", allb[r][1]))
+                                          for r in names)))
     print("\neffective indenter inclination (deg from the base, sediment side; medians over "
           "the snapshot pairs, [quartiles]; area of its sand at 10 cm)\n")
     print("| indenter | paper | sand: 2-6 cm | sand: 2-30 cm | sand: area | weak: 2-6 cm | "

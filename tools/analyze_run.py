@@ -28,7 +28,9 @@ crest_y, height, length, wall_x, volume_change (soil volume sum m/rho
 relative to the first snapshot), n_bands_forward, n_bands_backward (bands
 reaching the surface in that snapshot), ei_angle, ei_area (indenter scenes:
 the effective indenter between this snapshot and the one before, paper
-Fig. 18; docs/analysis.md). Single: alpha/taper, toe_x = the
+Fig. 18; docs/analysis.md), alpha_mean, alpha_p_mean, alpha_r_mean (the
+toe-crest chords), alpha_tangent, alpha_p_tangent, alpha_r_tangent (the
+toe tangents; docs/analysis.md, "Which slope"). Single: alpha/taper, toe_x = the
 wedge toe, length = from the toe to the wall end of the envelope.
 Double: alpha_p/alpha_r (prowedge/retrowedge), toe_x = prowedge toe,
 toe_r_x = retrowedge toe, length = toe to toe. alpha* are relative to

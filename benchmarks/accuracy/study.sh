@@ -5,7 +5,7 @@
 # 1.25 mm. Each run writes runs/accuracy/<name>; tools/analyze_run.py
 # measures it. One rank by default, so the study can run beside other work:
 #   RANKS=1 EXE=build/src/sandsph benchmarks/accuracy/study.sh SECTION...
-# Sections: taper_dx taper_dx_fine shortening_dx taper_changes taper_coulomb
+# Sections: taper_dx taper_dx_fine taper_dx_finest shortening_dx taper_changes taper_coulomb
 # taper_long spoint_long_dx taper_series_fine taper_weak_fine taper_changes2
 # taper_nominal taper_av2_cfl qs_auto qs_scatter spoint_dx spoint_weak_freeslip
 # (see below). Wall times
@@ -37,6 +37,8 @@ for what in "${@:-taper_dx}"; do
     for dx in 0.0025 0.001875 0.00125; do run "taper_b0_dx$dx" $taper --set particles.spacing=$dx; done ;;
   taper_dx_fine)
     run "taper_b0_dx0.000833333" $taper --set particles.spacing=0.000833333333333 ;;
+  taper_dx_finest)   # 0.625 mm: the fifth point of the line (about 3x the 0.83 mm run)
+    run "taper_b0_dx0.000625" $taper --set particles.spacing=0.000625 ;;
   shortening_dx)
     for dx in 0.0025 0.00125; do
       run "shortening_dx$dx" config/shortening_quick.ini --set particles.spacing=$dx \

@@ -10,7 +10,12 @@ The mean slopes (the toe-crest chords, alpha_mean, alpha_p_mean,
 alpha_r_mean) on the same plane flanks within one spacing of height over
 the chord's run (the column tops lie within d/2 of the surface at either
 end), and on a convex retro flank against a backstop, where the 20-80 %
-fit and the chord differ by design, each against its own known answer."""
+fit and the chord differ by design, each against its own known answer.
+The toe tangents (alpha_tangent, ...: the steepest line from the toe bin
+to a bin at least a quarter of the run away): on the plane flanks never
+below the chord and within 4 d / run of the true slope (a column top
+within d/2 at each end of a quarter-run lever); on the convex retro flank
+the 35 deg face next to the backstop, within d over that face's run."""
 import time
 
 import numpy as np
@@ -23,7 +28,7 @@ t0 = time.time()
 WALL = 0.3575
 for d, length in ((0.0025, 0.20), (0.00125, 0.15)):
     for alpha in (10.0, 20.0, 30.0):
-        errs, changes, chord = [], [], []
+        errs, changes, chord, tangent = [], [], [], []
         for phase in (0.0, 0.53):
             L = length + phase * d
             x, y, y0 = synth.single_wedge_particles(alpha, d, wall=WALL, length=L)
@@ -31,6 +36,8 @@ for d, length in ((0.0025, 0.20), (0.00125, 0.15)):
             errs.append(r["taper"] - alpha)
             run = r["crest_x"] - r["toe_x"]
             chord.append((r["taper_mean"] - alpha, np.degrees(d / run)))
+            tangent.append((r["taper_tangent"] - alpha, r["taper_tangent"] - r["taper_mean"],
+                            np.degrees(4 * d / run)))
             xt = WALL - L
             for frac in (0.3, 0.5, 0.7):
                 for h, bl in ((0.005, 0.015), (0.0075, 0.02)):
@@ -48,6 +55,10 @@ for d, length in ((0.0025, 0.20), (0.00125, 0.15)):
                   "spacing %g mm, %g deg: toe-crest chord errors %s deg (bounds d / run: %s)"
                   % (1e3 * d, alpha, ", ".join("%.3f" % e for e, _ in chord),
                      ", ".join("%.2f" % t for _, t in chord)))
+        rep.check(all(abs(e) <= t and above >= -1e-9 for e, above, t in tangent),
+                  "spacing %g mm, %g deg: toe tangent errors %s deg (bounds 4 d / run: %s), "
+                  "never below the chord" % (1e3 * d, alpha, ", ".join("%.3f" % e for e, _, _ in tangent),
+                                             ", ".join("%.2f" % t for _, _, t in tangent)))
 
 # the toe where the wedge meets the layer top, the tilt correction
 d = 0.00125
@@ -126,6 +137,12 @@ for d in (0.0025, 0.00125):
               "spacing %g mm: chord %.2f (true %.2f, within %.2f), 20-80 %% fit %.2f (between %g "
               "and %g, > chord + 3)" % (100 * (y_end - y0), 1e3 * d, r["alpha_r_mean"], want, tr,
                                         r["alpha_r"], fit_lo, fit_hi))
+    # the toe tangent is the 35 deg face from the wall to the kink (it spans
+    # more than a quarter of the run), within d over that face's run
+    tt = np.degrees(d / (x_end - xk))
+    rep.check(abs(r["alpha_r_tangent"] - 35.0) <= tt,
+              "convex retro flank, spacing %g mm: toe tangent %.2f (35, within %.2f)"
+              % (1e3 * d, r["alpha_r_tangent"], tt))
 # the raw envelope: one bin per lattice column, its top the highest particle + d/2
 xs, ts = surface.column_tops(X[keep], Y[keep], d, xmin=X[keep].min() - 0.5 * d)
 cols = np.unique(np.round(X[keep] / d, 6))

@@ -196,7 +196,7 @@ def analyze(run_dir, mode="auto", field="rate", lo=0.2, hi=0.8, threshold=None, 
             r = single_wedge(x, y, d, y_ref, wall_x, tilt=info["tilt"], lo=lo, hi=hi,
                                 threshold=toe_threshold)
             row.update(alpha=r["alpha"], taper=r["taper"], alpha_mean=r["alpha_mean"],
-                       toe_x=r["toe_x"],
+                       alpha_tangent=r["alpha_tangent"], toe_x=r["toe_x"],
                        toe_fit_x=r["toe_fit_x"], crest_x=r["crest_x"], crest_y=r["crest_y"],
                        height=r["height"], length=r["length"])
         else:
@@ -206,7 +206,8 @@ def analyze(run_dir, mode="auto", field="rate", lo=0.2, hi=0.8, threshold=None, 
                                   push_direction=info["push_direction"])
             row.update(alpha_p=r["alpha_p"], alpha_r=r["alpha_r"], taper_p=r["taper_p"],
                        taper_r=r["taper_r"], alpha_p_mean=r["alpha_p_mean"],
-                       alpha_r_mean=r["alpha_r_mean"], toe_x=r["toe_p_x"], toe_fit_x=r["toe_p_fit_x"],
+                       alpha_r_mean=r["alpha_r_mean"], alpha_p_tangent=r["alpha_p_tangent"],
+                       alpha_r_tangent=r["alpha_r_tangent"], toe_x=r["toe_p_x"], toe_fit_x=r["toe_p_fit_x"],
                        toe_r_x=r["toe_r_x"], crest_x=r["crest_x"], crest_y=r["crest_y"],
                        height=r["height"], length=r["length"])
         # thrusts

@@ -12,7 +12,7 @@ WEDGE_COLUMNS = ("snapshot", "time", "shortening", "stage", "alpha", "taper", "a
                  "alpha_r", "taper_p", "taper_r", "toe_x", "toe_fit_x", "toe_r_x", "crest_x",
                  "crest_y", "height", "length", "wall_x", "volume_change", "n_bands_forward",
                  "n_bands_backward", "ei_angle", "ei_area", "alpha_mean", "alpha_p_mean",
-                 "alpha_r_mean")
+                 "alpha_r_mean", "alpha_tangent", "alpha_p_tangent", "alpha_r_tangent")
 SLOPE_COLUMNS = ("snapshot", "time", "stage", "alpha", "phi_b", "N", "T", "n_base", "vx_mean")
 THRUST_COLUMNS = ("id", "vergence", "order", "shortening", "dip_top", "dip", "dip_top_horizontal",
                   "x_top", "y_top", "x_bottom", "y_bottom", "length", "n", "n_seen",

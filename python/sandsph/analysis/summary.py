@@ -115,7 +115,8 @@ def summarize(run_dir, reanalyze=False, quiet=True, write=True):
         res.update(phi_eff=_f(ce.get("phi")), phi_b_eff=_f(ce.get("phi_b")),
                    alpha_min_eff=_f(ce.get("alpha_min")), alpha_max_eff=_f(ce.get("alpha_max")))
     if s.get("mode") == "double":
-        for k in ("alpha_p", "alpha_r", "alpha_p_mean", "alpha_r_mean"):
+        for k in ("alpha_p", "alpha_r", "alpha_p_mean", "alpha_r_mean", "alpha_p_tangent",
+                  "alpha_r_tangent"):
             m, sd, n = _mean_std(push, k, end, window)
             res[k], res[k + "_std"] = m, sd
             if k == "alpha_p":
@@ -133,6 +134,8 @@ def summarize(run_dir, reanalyze=False, quiet=True, write=True):
         m, sd, n = _mean_std(push, "alpha", end, window)
         mm, msd, _ = _mean_std(push, "alpha_mean", end, window)
         res.update(alpha_mean=mm, alpha_mean_std=msd)
+        mt, tsd, _ = _mean_std(push, "alpha_tangent", end, window)
+        res.update(alpha_tangent=mt, alpha_tangent_std=tsd)
         res.update(alpha=m, alpha_std=sd, n_window=n, taper=m + beta if np.isfinite(m) else NAN,
                    critical_taper_min=amin + beta, critical_taper_max=amax + beta,
                    alpha_vs_critical=verdict(m, amin, amax))
@@ -191,6 +194,8 @@ def table(res):
             add(("retrowedge slope alpha_r", _deg(res.get("alpha_r"), res.get("alpha_r_std"))))
             add(("mean slopes (toe-crest chords) alpha_p / alpha_r",
                  "%s / %s" % (_deg(res.get("alpha_p_mean")), _deg(res.get("alpha_r_mean")))))
+            add(("toe tangents alpha_p / alpha_r",
+                 "%s / %s" % (_deg(res.get("alpha_p_tangent")), _deg(res.get("alpha_r_tangent")))))
             p = res.get("paper")
             if p:
                 add(("%s, at %.0f cm" % (p["source"], 100 * p["shortening"]),
@@ -203,6 +208,7 @@ def table(res):
         else:
             add(("slope alpha " + at, _deg(res.get("alpha"), res.get("alpha_std"))))
             add(("mean slope (toe-crest chord)", _deg(res.get("alpha_mean"), res.get("alpha_mean_std"))))
+            add(("toe tangent", _deg(res.get("alpha_tangent"), res.get("alpha_tangent_std"))))
             add(("taper alpha + beta (beta %g°)" % res["beta"], _deg(res.get("taper"))))
             add(("critical taper (phi_b %.3g°)" % res["phi_b"],
                  "alpha_min %s, alpha_max %s" % (_deg(res["alpha_min"]), _deg(res["alpha_max"]))))

@@ -114,6 +114,27 @@ def _chord(xs, ts, j, k, spacing):
     return float(np.degrees(np.arctan2(float(ts[top] - ts[j]), run)))
 
 
+def _tangent(xs, ts, j, k, spacing, min_run=0.25):
+    """The envelope's tangent from the toe (deg, positive rising towards
+    the crest): the steepest line from the flank's end bin j (as for
+    _chord) to a bin between j and the crest's edge (crest_edge) at least
+    `min_run` of that run (and 2 spacings) away, i.e. the line through the
+    toe that the flank's envelope touches from below there. It is never
+    below the chord and equals it on a plane flank or one that steepens
+    upwards; on a flank that is steep at its toe and flattens upwards
+    (a frontal thrust sheet, a heap) it reads the toe part. NaN for a
+    flank shorter than 2 spacings."""
+    top = crest_edge(ts, j, k, spacing)
+    run = abs(float(xs[top] - xs[j]))
+    if run < 2.0 * spacing:
+        return float("nan")
+    step = 1 if top >= j else -1
+    idx = np.arange(j + step, top + step, step)
+    dx = np.abs(xs[idx] - xs[j])
+    far = dx >= max(min_run * run, 2.0 * spacing)
+    return float(np.degrees(np.arctan2(ts[idx][far] - ts[j], dx[far])).max())
+
+
 def _fit_flank(xs, ts, j, k, lo, hi, spacing, y_ref):
     """Two-pass flank fit: the window [lo, hi] of toe bin j .. crest-end
     bin k, then again from the geometric toe (the first line at y_ref)
@@ -190,7 +211,8 @@ def single_wedge(x, y, spacing, y_ref, x_wall, tilt=0.0, lo=0.2, hi=0.8, thresho
     thrust sheet, the chord the whole flank)."""
     thr = 2.0 * spacing if threshold is None else threshold
     nan = float("nan")
-    out = dict(taper=nan, alpha=nan, taper_mean=nan, alpha_mean=nan, toe_x=nan, toe_fit_x=nan,
+    out = dict(taper=nan, alpha=nan, taper_mean=nan, alpha_mean=nan, taper_tangent=nan,
+               alpha_tangent=nan, toe_x=nan, toe_fit_x=nan,
                crest_x=nan, crest_y=nan, height=nan, length=nan, n_fit=0)
     x = np.asarray(x, float)
     y = np.asarray(y, float)
@@ -208,9 +230,11 @@ def single_wedge(x, y, spacing, y_ref, x_wall, tilt=0.0, lo=0.2, hi=0.8, thresho
     k = j + int(np.argmax(ts[j:k0 + 1]))
     ang, n, toe_fit = _fit_flank(xs, ts, j, k0, lo, hi, spacing, y_ref)
     mean = _chord(xs, ts, j, k, spacing)
+    tan = _tangent(xs, ts, j, k, spacing)
     out.update(crest_x=float(xs[k]), crest_y=float(ts[k]), height=float(ts[k] - y_ref),
                toe_x=float(xs[j]), toe_fit_x=toe_fit, length=float(xs[k0] - xs[j]),
-               taper=ang, alpha=ang - tilt, taper_mean=mean, alpha_mean=mean - tilt, n_fit=n)
+               taper=ang, alpha=ang - tilt, taper_mean=mean, alpha_mean=mean - tilt,
+               taper_tangent=tan, alpha_tangent=tan - tilt, n_fit=n)
     return out
 
 
@@ -237,7 +261,9 @@ def doubly_vergent(x, y, spacing, y_ref, x_min=None, x_max=None, tilt=0.0, lo=0.
     thr = 2.0 * spacing if threshold is None else threshold
     nan = float("nan")
     out = dict(alpha_p=nan, alpha_r=nan, taper_p=nan, taper_r=nan, alpha_p_mean=nan,
-               alpha_r_mean=nan, taper_p_mean=nan, taper_r_mean=nan, toe_p_x=nan, toe_r_x=nan,
+               alpha_r_mean=nan, taper_p_mean=nan, taper_r_mean=nan, alpha_p_tangent=nan,
+               alpha_r_tangent=nan, taper_p_tangent=nan, taper_r_tangent=nan, toe_p_x=nan,
+               toe_r_x=nan,
                toe_p_fit_x=nan, toe_r_fit_x=nan, crest_x=nan, crest_y=nan, height=nan,
                length=nan, n_fit_p=0, n_fit_r=0, retro_reached_end=False)
     x = np.asarray(x, float)
@@ -261,10 +287,12 @@ def doubly_vergent(x, y, spacing, y_ref, x_min=None, x_max=None, tilt=0.0, lo=0.
     ar, nfr, trf = _fit_flank_by_height(xs, ts, jr, k, lo, hi, spacing, y_ref)
     mp = _chord(xs, ts, jp, k, spacing)
     mr = _chord(xs, ts, jr, k, spacing)
+    tp, tr = _tangent(xs, ts, jp, k, spacing), _tangent(xs, ts, jr, k, spacing)
     sgn = 1.0 if push_direction < 0 else -1.0
     out.update(taper_p=ap, taper_r=ar, alpha_p=ap - sgn * tilt, alpha_r=ar + sgn * tilt,
                taper_p_mean=mp, taper_r_mean=mr, alpha_p_mean=mp - sgn * tilt,
-               alpha_r_mean=mr + sgn * tilt,
+               alpha_r_mean=mr + sgn * tilt, taper_p_tangent=tp, taper_r_tangent=tr,
+               alpha_p_tangent=tp - sgn * tilt, alpha_r_tangent=tr + sgn * tilt,
                toe_p_x=float(xs[jp]), toe_r_x=float(xs[jr]), toe_p_fit_x=tpf, toe_r_fit_x=trf,
                length=float(abs(xs[jr] - xs[jp])), n_fit_p=nfp, n_fit_r=nfr,
                retro_reached_end=not dropped)

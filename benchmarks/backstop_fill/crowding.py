@@ -5,7 +5,11 @@ spacings from any wall particle, the merged pairs (closer than 0.05
 spacings), where those lie (height above the lowest soil row, distance
 ahead of the mobile wall, whether the nearest wall particle moves), and
 the plastic strain of the crowded particles away from walls against the
-median of the soil away from walls (docs/results.md, backstops).
+median of the soil away from walls, and the share of the crowded
+particles whose least compressive in-plane principal stress is tensile
+(where SPH's tensile instability pairs particles, and where the
+Gray-Monaghan artificial stress acts) against that share over all the
+soil (docs/results.md, backstops).
 Needs scipy (Debian's python3-scipy).
 
     PYTHONPATH=python benchmarks/backstop_fill/crowding.py RUN_DIR [RUN_DIR ...]
@@ -21,14 +25,16 @@ import sandsph.read as sr
 
 print("| run | soil | pairs < 0.3Δ | of them > 3Δ from a wall | merged < 0.05Δ | merged: next to "
       "a moving wall | merged: y above the lowest soil (Δ, median) | merged: x − wall_x (cm, "
-      "median) | ε_p crowded / all, > 3Δ from walls |")
-print("|---|---|---|---|---|---|---|---|---|")
+      "median) | ε_p crowded / all, > 3Δ from walls | tensile σ₁: crowded / all soil |")
+print("|---|---|---|---|---|---|---|---|---|---|")
 for run in sys.argv[1:]:
     s = sr.load_snapshot(sr.list_snapshots(run)[-1].path)
     d = float(s["config"]["particles"]["spacing"])
     soil = s["kind"] == 0
     p = s["position"][soil][:, :2]
     ep = s["plastic_strain"][soil]
+    sig = s["stress"][soil]
+    tensile = 0.5 * (sig[:, 0] + sig[:, 1]) + np.hypot(0.5 * (sig[:, 0] - sig[:, 1]), sig[:, 3]) > 0
     wall = s["position"][~soil][:, :2]
     wv = s["velocity"][~soil][:, :2]
     tw = cKDTree(wall)
@@ -54,6 +60,8 @@ for run in sys.argv[1:]:
     else:
         moving, yq, xq = 0, "–", "–"
     epi = "%.2f / %.2f" % (np.median(ep[inner]), np.median(ep[dall > 3 * d])) if len(inner) else "–"
-    print("| %s | %d | %d | %d | %d | %d | %s | %s | %s |"
+    ten = ("%.0f %% / %.1f %%" % (100 * tensile[crowded].mean(), 100 * tensile.mean())
+           if len(crowded) else "–")
+    print("| %s | %d | %d | %d | %d | %d | %s | %s | %s | %s |"
           % (os.path.basename(run.rstrip("/")), soil.sum(), len(pairs),
-             int(np.count_nonzero(dpair > 3 * d)), len(merged), moving, yq, xq, epi))
+             int(np.count_nonzero(dpair > 3 * d)), len(merged), moving, yq, xq, epi, ten))

@@ -1,0 +1,125 @@
+#!/usr/bin/python3
+"""Convergence of the beta = 0 all-sand taper with the spacing (issue 15):
+alpha at 12-14 cm of shortening of the runs taper_b0_dx<D> of
+benchmarks/accuracy/study.sh (taper_dx, taper_dx_fine, taper_dx_finest),
+by the 20-80 % fit, the toe-crest slope ((crest_y - layer top) /
+(crest_x - toe_x), the definition of the tables in docs/results.md) and
+the analysis's chord, with the least-squares line alpha = alpha_0 + b D
+over all spacings and over the finest three (alpha_0 +- its standard
+error, the rms misfit). Prints markdown; with --figure PATH also draws
+alpha against D with the lines and the delivered and nominal alpha_min.
+
+  PYTHONPATH=python benchmarks/accuracy/convergence.py [RUNS_DIR] [--figure PNG]
+"""
+import argparse
+import csv
+import glob
+import json
+import math
+import os
+import re
+import sys
+
+import numpy as np
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "python"))
+from sandsph.critical_taper import critical_taper, delivered_friction  # noqa: E402
+
+YTOP = 0.0425   # the layer's top in config/taper_sand_quick.ini
+WINDOW = (0.1199, 0.1401)
+
+
+def measure(run):
+    """(fit, toe-crest, chord) means over the window, wall s; None if the
+    run is not finished."""
+    f = os.path.join(run, "analysis.csv")
+    if not (os.path.exists(f) and os.path.exists(os.path.join(run, "timings.json"))):
+        return None
+    win = [r for r in csv.DictReader(open(f)) if WINDOW[0] <= float(r["shortening"]) <= WINDOW[1]]
+    if not win:
+        return None
+    fit = np.mean([float(r["alpha"]) for r in win])
+    tc = np.mean([math.degrees(math.atan((float(r["crest_y"]) - YTOP) /
+                                         (float(r["crest_x"]) - float(r["toe_x"])))) for r in win])
+    chord = np.nanmean([float(r["alpha_mean"]) for r in win])
+    wall = json.load(open(os.path.join(run, "timings.json"))).get("wall_s", float("nan"))
+    return (fit, tc, chord), wall
+
+
+def line(d, a):
+    """Least squares a = a0 + b d: a0, its standard error, b, rms misfit."""
+    d, a = np.asarray(d, float), np.asarray(a, float)
+    A = np.c_[np.ones_like(d), d]
+    coef, *_ = np.linalg.lstsq(A, a, rcond=None)
+    res = a - A @ coef
+    dof = max(len(d) - 2, 1)
+    s2 = float(res @ res) / dof
+    cov = s2 * np.linalg.inv(A.T @ A)
+    return float(coef[0]), float(math.sqrt(cov[0, 0])), float(coef[1]), float(math.sqrt(np.mean(res ** 2)))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("runs", nargs="?", default=os.path.join(ROOT, "runs", "accuracy"))
+    ap.add_argument("--figure")
+    a = ap.parse_args()
+    pts = []
+    for run in glob.glob(os.path.join(a.runs, "taper_b0_dx*")):
+        m = re.fullmatch(r"taper_b0_dx([0-9.]+)", os.path.basename(run))
+        if not m:
+            continue
+        r = measure(run)
+        if r is not None:
+            pts.append((float(m.group(1)),) + r)
+    pts.sort()
+    if len(pts) < 2:
+        sys.exit("convergence.py: fewer than two finished taper_b0_dx* runs in %s" % a.runs)
+    phi_eff, band = delivered_friction(32.0, 0.0)
+    amin_dlv, amin_nom = critical_taper(phi_eff, band, 0.0)[0], critical_taper(32.0, 25.3, 0.0)[0]
+    names = ("20–80 % fit", "toe–crest", "chord")
+    print("| Δ | %s | wall time |" % " | ".join(names))
+    print("|---|---|---|---|---|")
+    for d, al, wall in pts:
+        print("| %.3g mm | %s | %.0f s |" % (1e3 * d, " | ".join("%.1f°" % v for v in al), wall))
+    D = np.array([p[0] for p in pts]) * 1e3
+    fits = []
+    # pts run from the finest spacing to the coarsest
+    for sub, label in ((slice(None), "all %d" % len(pts)), (slice(0, -1) if len(pts) > 3 else None,
+                                                            "the finest %d" % (len(pts) - 1))):
+        if sub is None:
+            continue
+        cells = []
+        for k in range(3):
+            A = np.array([p[1][k] for p in pts])
+            a0, se, b, rms = line(D[sub], A[sub])
+            cells.append("%.1f ± %.1f° (%.2f°/mm, rms %.1f°)" % (a0, se, b, rms))
+            if label.startswith("all"):
+                fits.append((a0, b))
+        print("| Δ → 0, α = α₀ + bΔ over %s | %s | |" % (label, " | ".join(cells)))
+    print("\ndelivered α_min (φ_eff %.2f°, no-slip φ_b %.2f°): %.1f°; nominal (32°, 25.3°): %.1f°"
+          % (phi_eff, band, amin_dlv, amin_nom))
+    if a.figure:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(6, 4))
+        xs = np.linspace(0, D.max() * 1.05, 50)
+        for k, (name, mk) in enumerate(zip(names, "osd")):
+            A = np.array([p[1][k] for p in pts])
+            h = ax.plot(D, A, mk, label=name)[0]
+            ax.plot(xs, fits[k][0] + fits[k][1] * xs, "-", color=h.get_color(), lw=0.8)
+        ax.axhline(amin_dlv, color="k", ls="--", lw=0.8, label="α_min, delivered sand")
+        ax.axhline(amin_nom, color="k", ls=":", lw=0.8, label="α_min, nominal sand")
+        ax.set_xlabel("spacing Δ (mm)")
+        ax.set_ylabel("α at 12–14 cm (deg)")
+        ax.set_xlim(0, None)
+        ax.set_title("β = 0 taper, all-sand base (lines: least squares over all spacings)", fontsize=9)
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(a.figure, dpi=120)
+        print("wrote", a.figure)
+
+
+if __name__ == "__main__":
+    main()

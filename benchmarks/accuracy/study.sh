@@ -5,7 +5,8 @@
 # 1.25 mm. Each run writes runs/accuracy/<name>; tools/analyze_run.py
 # measures it. One rank by default, so the study can run beside other work:
 #   RANKS=1 EXE=build/src/sandsph benchmarks/accuracy/study.sh SECTION...
-# Sections: taper_dx taper_dx_fine taper_dx_finest shortening_dx taper_changes taper_V10 taper_coulomb
+# Sections: taper_dx taper_dx_fine taper_dx_finest shortening_dx taper_changes taper_V10
+# taper_weak_dx_fine taper_coulomb
 # taper_long spoint_long_dx taper_series_fine taper_weak_fine taper_changes2
 # taper_nominal taper_av2_cfl qs_auto qs_scatter spoint_dx spoint_weak_freeslip
 # (see below). Wall times
@@ -77,6 +78,9 @@ for what in "${@:-taper_dx}"; do
     done ;;
   taper_V10)   # the quick E with V/10 (0.2 cm/s), at 2.5 mm: at 1.25 mm it would take ~7 h here
     run taper_b0_dx0.0025_V0.2 $taper --set "wall.mobile.velocity=-0.002 0" ;;
+  taper_weak_dx_fine)   # the weak base's beta = 0 at 0.83 mm (6 rows of weak layer)
+    run "taper_weak_long_b0_dx0.000833333" config/taper_weak_long_quick.ini \
+        --set particles.spacing=0.000833333333333 ;;
   taper_changes2)   # more single changes at 1.25 mm
     d="--set particles.spacing=0.00125"
     run taper_b0_dx0.00125_av0.5 $taper $d --set sph.av_alpha=0.5 --set sph.av_beta=0.5

@@ -8,7 +8,8 @@ wedge.
               study.sh taper_dx taper_dx_fine taper_changes taper_changes2
               taper_av2_cfl qs_auto): slope over 12-14 cm of shortening, by
               the 20-80 % fit and toe to crest; error = the larger of the two
-              differences to the reference, Delta = 0.83 mm
+              differences to the reference, the finest taper_b0_dx<D> run
+              (0.625 mm since session 6; 0.83 mm before)
   spoint      runs/accuracy/qs_spoint_* (study.sh qs_auto spoint_dx): pro- and
               retro-wedge slopes over the last 2 cm (8-10 cm); error = the
               larger difference to the reference, the 1.25 mm run
@@ -90,7 +91,8 @@ def taper_rows(runs):
     rows = []
     for d in sorted(glob.glob(os.path.join(runs, "taper_b0_dx*")) + glob.glob(os.path.join(runs, "qs_taper_*"))):
         name = os.path.basename(d)
-        if "long70" in name or "coulomb" in name or name.endswith("_c0") or "_g" in name:
+        if ("long70" in name or "coulomb" in name or "nominal" in name or name.endswith("_c0")
+                or "_g" in name):
             continue  # another scene or material, not a knob; _gN: qs_scatter's repeats
         w = work(d)
         win = window(d, 0.12, 0.14)
@@ -104,7 +106,10 @@ def taper_rows(runs):
                             for r in win]))
         rows.append(dict(scene="taper", run=name, status="ok", particles=w[0], steps=w[1], wall_s=w[2],
                          a=fit, b=tc, thrusts=thrusts(d), vrms_over_V=vrms_ratio(d, k["V"]), **k))
-    return rows, "taper_b0_dx0.000833333", ("fit 20-80 %", "toe-crest")
+    plain = [r for r in rows if r["status"] == "ok" and r["run"].startswith("taper_b0_dx")
+             and r["run"][len("taper_b0_dx"):].replace(".", "", 1).isdigit()]
+    ref = min(plain, key=lambda r: float(r["run"][len("taper_b0_dx"):]))["run"] if plain else None
+    return rows, ref, ("fit 20-80 %", "toe-crest")
 
 
 def spoint_rows(runs):
@@ -214,14 +219,14 @@ def main():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, 3, figsize=(16, 5.2))
-    titles = ("β = 0 taper, slope at 12–14 cm\nerror vs Δ = 0.83 mm", "S-point, α_p and α_r at 8–10 cm\nerror vs Δ = 1.25 mm (auto)",
+    titles = ("β = 0 taper, slope at 12–14 cm\nerror vs Δ = 0.625 mm", "S-point, α_p and α_r at 8–10 cm\nerror vs Δ = 1.25 mm (auto)",
               "stable wedge, 4 cm push\n|v_rms/V − 1|")
     for ax, (rows, ref, names, front), title in zip(axes, panels + [(st, None, None, front_st)], titles):
         ok = [r for r in rows if r["status"] == "ok" and not math.isnan(r["error"]) and r["run"] != ref]
         for r in ok:
             qs = r.get("quasi_static") == "auto"
             ax.plot(r["seconds_at_rate"], r["error"], "s" if qs else "o", ms=7,
-                    color="C%d" % {0.0025: 0, 0.001875: 1, 0.00125: 2, 0.000833333333333: 3}.get(r.get("spacing"), 4)
+                    color="C%d" % {0.0025: 0, 0.001875: 1, 0.00125: 2, 0.000833333333333: 3, 0.000625: 5}.get(r.get("spacing"), 4)
                     if r.get("spacing") else "C0", mfc="none" if not r.get("pareto") else None)
             ax.annotate(label(r), (r["seconds_at_rate"], r["error"]), fontsize=7, xytext=(4, 3),
                         textcoords="offset points")
@@ -242,7 +247,7 @@ def main():
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8, loc="lower left")
         ax.set_ylim(bottom=-0.05 * ax.get_ylim()[1])
-    fig.text(0.01, 0.01, "colour: Δ 2.5 (blue), 1.875 (orange), 1.25 (green), 0.83 mm (red); squares: "
+    fig.text(0.01, 0.01, "colour: Δ 2.5 (blue), 1.875 (orange), 1.25 (green), 0.83 (red), 0.625 mm (brown); squares: "
              "quasi_static = auto; filled: on the Pareto front", fontsize=8)
     fig.tight_layout(rect=(0, 0.03, 1, 1))
     fig.savefig(os.path.join(a.out, "speed_accuracy.png"), dpi=110)

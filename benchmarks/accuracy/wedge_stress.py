@@ -1,0 +1,60 @@
+#!/usr/bin/python3
+"""Is the wedge at critical failure, and in which stress state? In the last
+snapshot of each taper run: the sand (material 0) of the wedge's rear three
+quarters (toe + 1/4 of its length to 3 spacings before the mobile wall,
+more than 6 spacings above the base), the share of it on the yield cone
+(F = ||s|| + alpha_phi p - k within 2 % of alpha_phi |p|, the Table 1
+sand's plane-strain alpha_phi = 0.717, k = 11.47 Pa), its in-plane
+friction asin(r / -c) (r the radius and c the centre of the in-plane Mohr
+circle), and the inclination of its most compressive in-plane principal
+stress to the base (0 = parallel to it), against Dahlen's psi_b at the base
+of a critical wedge of the delivered phi_eff and the given phi_b
+(docs/results.md, the weak-base series).
+
+  PYTHONPATH=python benchmarks/accuracy/wedge_stress.py PHI_B RUN_DIR [RUN_DIR ...]
+"""
+import json
+import math
+import sys
+
+import numpy as np
+
+import sandsph.read as sr
+from sandsph.critical_taper import delivered_friction
+
+ALPHA_PHI, K = 0.717, 11.47   # phi = 32 deg, c = 10 Pa, dp_match = plane_strain
+
+phi_b = float(sys.argv[1])
+phi_eff, _ = delivered_friction(32.0, 0.0)
+psi_b = 0.5 * math.degrees(math.asin(math.sin(math.radians(phi_b)) / math.sin(math.radians(phi_eff)))) \
+    - 0.5 * phi_b
+print("Dahlen psi_b (phi_eff %.2f, phi_b %.1f): %.1f deg\n" % (phi_eff, phi_b, psi_b))
+print("| run | wedge sand | on the cone | in-plane friction on the cone, median [10-90 %] | "
+      "sigma_1 to the base, on the cone (median) | of it compressional (< 45 deg) |")
+print("|---|---|---|---|---|---|")
+for run in sys.argv[2:]:
+    s = sr.load_snapshot(sr.list_snapshots(run)[-1].path)
+    d = float(s["config"]["particles"]["spacing"])
+    summ = json.load(open(run + "/summary.json"))
+    fin = summ["final"]
+    x, y, sig = s["position"][:, 0], s["position"][:, 1], s["stress"]
+    sand = (s["kind"] == 0) & (s["material"] == 0)
+    c = 0.5 * (sig[:, 0] + sig[:, 1])
+    r = np.hypot(0.5 * (sig[:, 0] - sig[:, 1]), sig[:, 3])
+    p = (sig[:, 0] + sig[:, 1] + sig[:, 2]) / 3
+    norm = np.sqrt((sig[:, 0] - p) ** 2 + (sig[:, 1] - p) ** 2 + (sig[:, 2] - p) ** 2 + 2 * sig[:, 3] ** 2)
+    F = norm + ALPHA_PHI * p - K
+    toe, wall = fin["toe_x"], fin["wall_x"]
+    wedge = sand & (x > toe + 0.25 * (wall - toe)) & (x < wall - 3 * d) & (y > summ["base_top"] + 6 * d)
+    cone = wedge & (F > -0.02 * np.abs(ALPHA_PHI * p))
+    phim = np.degrees(np.arcsin(np.clip(r / np.maximum(-c, 1e-9), 0, 1)))
+    # the least compressive in-plane direction, and the most compressive perpendicular to it
+    th = 0.5 * np.degrees(np.arctan2(2 * sig[:, 3], sig[:, 0] - sig[:, 1])) + 90.0
+    inc = np.abs(((th + 90.0) % 180.0) - 90.0)
+    if not cone.any():
+        print("| %s | %d | 0 | – | – | – |" % (run.rstrip("/").split("/")[-1], wedge.sum()))
+        continue
+    print("| %s | %d | %.0f %% | %.1f° [%.1f, %.1f] | %.0f° | %.0f %% |"
+          % (run.rstrip("/").split("/")[-1], wedge.sum(), 100 * cone.sum() / wedge.sum(),
+             np.median(phim[cone]), np.percentile(phim[cone], 10), np.percentile(phim[cone], 90),
+             np.median(inc[cone]), 100 * np.mean(inc[cone] < 45)))

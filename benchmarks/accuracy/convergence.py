@@ -25,6 +25,7 @@ import numpy as np
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(ROOT, "python"))
 from sandsph.critical_taper import critical_taper, delivered_friction  # noqa: E402
+from sandsph.analysis.wedges import toe_crest_slope  # noqa: E402
 
 YTOP = 0.0425   # the layer's top in config/taper_sand_quick.ini
 WINDOW = (0.1199, 0.1401)
@@ -40,8 +41,7 @@ def measure(run):
     if not win:
         return None
     fit = np.mean([float(r["alpha"]) for r in win])
-    tc = np.mean([math.degrees(math.atan((float(r["crest_y"]) - YTOP) /
-                                         (float(r["crest_x"]) - float(r["toe_x"])))) for r in win])
+    tc = np.mean([toe_crest_slope(r, YTOP) for r in win])
     chord = np.nanmean([float(r["alpha_mean"]) for r in win])
     wall = json.load(open(os.path.join(run, "timings.json"))).get("wall_s", float("nan"))
     return (fit, tc, chord), wall

@@ -17,7 +17,6 @@ of the sand-series table since it was first made; the analysis's chord
 reads 0–0.5° lower on the sand series.
 """
 import csv
-import math
 import os
 import sys
 
@@ -26,6 +25,7 @@ import numpy as np
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(ROOT, "python"))
 from sandsph.critical_taper import critical_taper, delivered_friction  # noqa: E402
+from sandsph.analysis.wedges import toe_crest_slope  # noqa: E402
 
 runs = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "runs", "accuracy")
 YTOP = 0.0425  # the layer's top in both scenes
@@ -43,8 +43,7 @@ def measure(name):
     if not win:
         return None
     fit = np.mean([float(r["taper"]) for r in win])
-    tc = np.mean([math.degrees(math.atan((float(r["crest_y"]) - YTOP) /
-                                         (float(r["crest_x"]) - float(r["toe_x"])))) for r in win])
+    tc = np.mean([toe_crest_slope(r, YTOP) for r in win])
     return fit, tc
 
 

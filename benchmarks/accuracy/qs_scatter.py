@@ -17,6 +17,10 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
+    os.path.abspath(__file__)))), "python"))
+from sandsph.analysis.wedges import toe_crest_slope  # noqa: E402
+
 TAPER_YTOP = 0.0425  # the layer's top in config/taper_sand_quick.ini
 
 
@@ -34,8 +38,7 @@ def window_mean(rs, lo, hi, fn):
 
 
 def toe_crest(r):
-    return math.degrees(math.atan((float(r["crest_y"]) - TAPER_YTOP) /
-                                  (float(r["crest_x"]) - float(r["toe_x"]))))
+    return toe_crest_slope(r, TAPER_YTOP)
 
 
 # (label, scene, window lo, hi, value of a row)

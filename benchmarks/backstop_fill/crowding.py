@@ -12,7 +12,11 @@ Gray-Monaghan artificial stress acts) against that share over all the
 soil (docs/results.md, backstops).
 Needs scipy (Debian's python3-scipy).
 
-    PYTHONPATH=python benchmarks/backstop_fill/crowding.py RUN_DIR [RUN_DIR ...]
+    PYTHONPATH=python benchmarks/backstop_fill/crowding.py [--snapshot K] RUN_DIR [RUN_DIR ...]
+
+--snapshot K reads snapshot K (snap_0000K.h5) of each run instead of the
+last one, to compare a run still going with a finished one at the same
+shortening.
 """
 import csv
 import os
@@ -27,8 +31,14 @@ print("| run | soil | pairs < 0.3Δ | of them > 3Δ from a wall | merged < 0.05�
       "a moving wall | merged: y above the lowest soil (Δ, median) | merged: x − wall_x (cm, "
       "median) | ε_p crowded / all, > 3Δ from walls | tensile σ₁: crowded / all soil |")
 print("|---|---|---|---|---|---|---|---|---|---|")
-for run in sys.argv[1:]:
-    s = sr.load_snapshot(sr.list_snapshots(run)[-1].path)
+args = sys.argv[1:]
+pick = -1
+if args[:1] == ["--snapshot"]:
+    pick, args = int(args[1]), args[2:]
+for run in args:
+    snaps = sr.list_snapshots(run)
+    s = sr.load_snapshot(snaps[pick].path if pick < 0 else
+                         next(sn.path for sn in snaps if sn.path.endswith("snap_%05d.h5" % pick)))
     d = float(s["config"]["particles"]["spacing"])
     soil = s["kind"] == 0
     p = s["position"][soil][:, :2]

@@ -38,6 +38,8 @@ import os
 
 import numpy as np
 
+from sandsph.analysis.wedges import toe_crest_slope
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 TAPER_YTOP = 0.0425  # the layer's top in config/taper_sand_quick.ini
@@ -101,9 +103,7 @@ def taper_rows(runs):
             rows.append(dict(scene="taper", run=name, status="blew up or unfinished", **k))
             continue
         fit = float(np.mean([float(r["taper"]) for r in win]))
-        tc = float(np.mean([math.degrees(math.atan((float(r["crest_y"]) - TAPER_YTOP) /
-                                                   (float(r["crest_x"]) - float(r["toe_x"]))))
-                            for r in win]))
+        tc = float(np.mean([toe_crest_slope(r, TAPER_YTOP) for r in win]))
         rows.append(dict(scene="taper", run=name, status="ok", particles=w[0], steps=w[1], wall_s=w[2],
                          a=fit, b=tc, thrusts=thrusts(d), vrms_over_V=vrms_ratio(d, k["V"]), **k))
     plain = [r for r in rows if r["status"] == "ok" and r["run"].startswith("taper_b0_dx")

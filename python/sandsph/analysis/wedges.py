@@ -135,6 +135,17 @@ def _tangent(xs, ts, j, k, spacing, min_run=0.25):
     return float(np.degrees(np.arctan2(ts[idx][far] - ts[j], dx[far])).max())
 
 
+def toe_crest_slope(row, y_top):
+    """The toe–crest slope (deg) of an analysis.csv row of a single wedge:
+    atan((crest_y - y_top) / (crest_x - toe_x)), y_top the layer's top.
+    The reading of the taper tables in docs/results.md since they were
+    first made (the benchmark scripts share it); the chord (alpha_mean)
+    runs from the toe bin's own height instead and reads 0-0.5 deg lower
+    on the sand series."""
+    return float(np.degrees(np.arctan((float(row["crest_y"]) - y_top) /
+                                      (float(row["crest_x"]) - float(row["toe_x"])))))
+
+
 def _fit_flank(xs, ts, j, k, lo, hi, spacing, y_ref):
     """Two-pass flank fit: the window [lo, hi] of toe bin j .. crest-end
     bin k, then again from the geometric toe (the first line at y_ref)

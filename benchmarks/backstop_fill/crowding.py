@@ -37,8 +37,9 @@ if args[:1] == ["--snapshot"]:
     pick, args = int(args[1]), args[2:]
 for run in args:
     snaps = sr.list_snapshots(run)
-    s = sr.load_snapshot(snaps[pick].path if pick < 0 else
-                         next(sn.path for sn in snaps if sn.path.endswith("snap_%05d.h5" % pick)))
+    path = snaps[pick].path if pick < 0 else next(sn.path for sn in snaps
+                                                  if sn.path.endswith("snap_%05d.h5" % pick))
+    s = sr.load_snapshot(path)
     d = float(s["config"]["particles"]["spacing"])
     soil = s["kind"] == 0
     p = s["position"][soil][:, :2]
@@ -59,8 +60,10 @@ for run in args:
     f = os.path.join(run, "analysis.csv")
     if os.path.exists(f):
         rows = list(csv.DictReader(open(f)))
-        if rows:
-            wall_x = float(rows[-1]["wall_x"])
+        name = os.path.basename(path)
+        row = next((r for r in rows if r["snapshot"] == name), rows[-1] if rows else None)
+        if row is not None:
+            wall_x = float(row["wall_x"])
     if len(merged):
         q = p[merged[:, 0]]
         _, iw = tw.query(q)

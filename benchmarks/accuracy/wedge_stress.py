@@ -9,7 +9,9 @@ friction asin(r / -c) (r the radius and c the centre of the in-plane Mohr
 circle), and the inclination of its most compressive in-plane principal
 stress to the base (0 = parallel to it), against Dahlen's psi_b at the base
 of a critical wedge of the delivered phi_eff and the given phi_b
-(docs/results.md, the weak-base series).
+(docs/results.md, the weak-base series). A second table gives the
+signed angle (+: sigma_1 rising towards the mobile wall, as the surface
+does) of the sand on the cone in five bins from the toe to the wall.
 
   PYTHONPATH=python benchmarks/accuracy/wedge_stress.py PHI_B RUN_DIR [RUN_DIR ...]
 """
@@ -29,6 +31,7 @@ phi_eff, _ = delivered_friction(32.0, 0.0)
 psi_b = 0.5 * math.degrees(math.asin(math.sin(math.radians(phi_b)) / math.sin(math.radians(phi_eff)))) \
     - 0.5 * phi_b
 print("Dahlen psi_b (phi_eff %.2f, phi_b %.1f): %.1f deg\n" % (phi_eff, phi_b, psi_b))
+along = []
 print("| run | wedge sand | on the cone | in-plane friction on the cone, median [10-90 %] | "
       "sigma_1 to the base, on the cone (median) | of it compressional (< 45 deg) |")
 print("|---|---|---|---|---|---|")
@@ -50,7 +53,14 @@ for run in sys.argv[2:]:
     phim = np.degrees(np.arcsin(np.clip(r / np.maximum(-c, 1e-9), 0, 1)))
     # the least compressive in-plane direction, and the most compressive perpendicular to it
     th = 0.5 * np.degrees(np.arctan2(2 * sig[:, 3], sig[:, 0] - sig[:, 1])) + 90.0
-    inc = np.abs(((th + 90.0) % 180.0) - 90.0)
+    signed = ((th + 90.0) % 180.0) - 90.0
+    inc = np.abs(signed)
+    high = sand & (F > -0.02 * np.abs(ALPHA_PHI * p)) & (y > summ["base_top"] + 6 * d)
+    bins = []
+    for a, b in ((0, 0.2), (0.2, 0.4), (0.4, 0.6), (0.6, 0.8), (0.8, 1.0)):
+        m = high & (x > toe + a * (wall - toe)) & (x <= toe + b * (wall - toe))
+        bins.append("%+.0f° (%d)" % (np.median(signed[m]), m.sum()) if m.any() else "–")
+    along.append((run.rstrip("/").split("/")[-1], bins))
     if not cone.any():
         print("| %s | %d | 0 | – | – | – |" % (run.rstrip("/").split("/")[-1], wedge.sum()))
         continue
@@ -58,3 +68,8 @@ for run in sys.argv[2:]:
           % (run.rstrip("/").split("/")[-1], wedge.sum(), 100 * cone.sum() / wedge.sum(),
              np.median(phim[cone]), np.percentile(phim[cone], 10), np.percentile(phim[cone], 90),
              np.median(inc[cone]), 100 * np.mean(inc[cone] < 45)))
+print("\nsigma_1 to the base on the cone (median, signed; particles), from the toe (0 %) to the wall (100 %)\n")
+print("| run | 0–20 % | 20–40 % | 40–60 % | 60–80 % | 80–100 % |")
+print("|---|---|---|---|---|---|")
+for name, bins in along:
+    print("| %s | %s |" % (name, " | ".join(bins)))

@@ -100,39 +100,33 @@ def crest_edge(ts, j, k, spacing):
     return int(idx[np.flatnonzero(ts[idx] >= ts[k] - spacing)[0]])
 
 
-def _chord(xs, ts, j, k, spacing):
-    """Mean slope of a flank (deg, positive rising towards the crest): the
-    chord from the flank's end bin j (the toe bin, just above the toe
+def _chord_and_tangent(xs, ts, j, k, spacing, min_run=0.25):
+    """Two whole-flank slopes (deg, positive rising towards the crest),
+    both from the flank's end bin j (the toe bin, just above the toe
     threshold, or the last bin where a backstop cuts the flank off above
-    the layer) to the crest's edge on that side (crest_edge), each at its
-    own envelope height, so exact for a plane flank. NaN for a flank
-    shorter than 2 spacings."""
+    the layer) towards the crest's edge on that side (crest_edge):
+
+      chord    to the crest's edge, each end at its own envelope height, so
+               exact for a plane flank (the mean slope);
+      tangent  the envelope's tangent from the toe: the steepest line from
+               j to a bin at least `min_run` of the run (and 2 spacings)
+               away, the line through the toe that the envelope touches
+               from below there. Never below the chord; equal to it on a
+               plane flank or one that steepens upwards; on a flank steep
+               at its toe that flattens upwards (a frontal thrust sheet, a
+               heap) it reads the toe part.
+
+    Both NaN for a flank shorter than 2 spacings."""
     top = crest_edge(ts, j, k, spacing)
     run = abs(float(xs[top] - xs[j]))
     if run < 2.0 * spacing:
-        return float("nan")
-    return float(np.degrees(np.arctan2(float(ts[top] - ts[j]), run)))
-
-
-def _tangent(xs, ts, j, k, spacing, min_run=0.25):
-    """The envelope's tangent from the toe (deg, positive rising towards
-    the crest): the steepest line from the flank's end bin j (as for
-    _chord) to a bin between j and the crest's edge (crest_edge) at least
-    `min_run` of that run (and 2 spacings) away, i.e. the line through the
-    toe that the flank's envelope touches from below there. It is never
-    below the chord and equals it on a plane flank or one that steepens
-    upwards; on a flank that is steep at its toe and flattens upwards
-    (a frontal thrust sheet, a heap) it reads the toe part. NaN for a
-    flank shorter than 2 spacings."""
-    top = crest_edge(ts, j, k, spacing)
-    run = abs(float(xs[top] - xs[j]))
-    if run < 2.0 * spacing:
-        return float("nan")
+        return float("nan"), float("nan")
+    chord = float(np.degrees(np.arctan2(float(ts[top] - ts[j]), run)))
     step = 1 if top >= j else -1
     idx = np.arange(j + step, top + step, step)
     dx = np.abs(xs[idx] - xs[j])
-    far = dx >= max(min_run * run, 2.0 * spacing)
-    return float(np.degrees(np.arctan2(ts[idx][far] - ts[j], dx[far])).max())
+    far = dx >= max(min_run * run, 2.0 * spacing)   # always holds at top
+    return chord, float(np.degrees(np.arctan2(ts[idx][far] - ts[j], dx[far])).max())
 
 
 def toe_crest_slope(row, y_top):
@@ -218,7 +212,7 @@ def single_wedge(x, y, spacing, y_ref, x_wall, tilt=0.0, lo=0.2, hi=0.8, thresho
     toe_x, toe_fit_x, crest_x, crest_y (highest bin between toe and wall),
     height = crest_y - y_ref, length = x(k0) - toe_x, n_fit; taper_mean,
     alpha_mean: the mean slope, the chord from the toe bin to the crest
-    (_chord; the fit reads the steeper front of a wedge with a frontal
+    (_chord_and_tangent; the fit reads the steeper front of a wedge with a frontal
     thrust sheet, the chord the whole flank)."""
     thr = 2.0 * spacing if threshold is None else threshold
     nan = float("nan")
@@ -240,8 +234,7 @@ def single_wedge(x, y, spacing, y_ref, x_wall, tilt=0.0, lo=0.2, hi=0.8, thresho
     j, _ = _toe_from(xs, ts, k0, y_ref + thr, -1, spacing)
     k = j + int(np.argmax(ts[j:k0 + 1]))
     ang, n, toe_fit = _fit_flank(xs, ts, j, k0, lo, hi, spacing, y_ref)
-    mean = _chord(xs, ts, j, k, spacing)
-    tan = _tangent(xs, ts, j, k, spacing)
+    mean, tan = _chord_and_tangent(xs, ts, j, k, spacing)
     out.update(crest_x=float(xs[k]), crest_y=float(ts[k]), height=float(ts[k] - y_ref),
                toe_x=float(xs[j]), toe_fit_x=toe_fit, length=float(xs[k0] - xs[j]),
                taper=ang, alpha=ang - tilt, taper_mean=mean, alpha_mean=mean - tilt,
@@ -296,9 +289,8 @@ def doubly_vergent(x, y, spacing, y_ref, x_min=None, x_max=None, tilt=0.0, lo=0.
     jr, dropped = _toe_from(xs, ts, k, y_ref + thr, retro, spacing)
     ap, nfp, tpf = _fit_flank_by_height(xs, ts, jp, k, lo, hi, spacing, y_ref)
     ar, nfr, trf = _fit_flank_by_height(xs, ts, jr, k, lo, hi, spacing, y_ref)
-    mp = _chord(xs, ts, jp, k, spacing)
-    mr = _chord(xs, ts, jr, k, spacing)
-    tp, tr = _tangent(xs, ts, jp, k, spacing), _tangent(xs, ts, jr, k, spacing)
+    mp, tp = _chord_and_tangent(xs, ts, jp, k, spacing)
+    mr, tr = _chord_and_tangent(xs, ts, jr, k, spacing)
     sgn = 1.0 if push_direction < 0 else -1.0
     out.update(taper_p=ap, taper_r=ar, alpha_p=ap - sgn * tilt, alpha_r=ar + sgn * tilt,
                taper_p_mean=mp, taper_r_mean=mr, alpha_p_mean=mp - sgn * tilt,

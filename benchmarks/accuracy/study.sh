@@ -5,7 +5,8 @@
 # 1.25 mm. Each run writes runs/accuracy/<name>; tools/analyze_run.py
 # measures it. One rank by default, so the study can run beside other work:
 #   RANKS=1 EXE=build/src/sandsph benchmarks/accuracy/study.sh SECTION...
-# Sections: taper_dx taper_dx_fine taper_dx_finest shortening_dx taper_changes taper_V10
+# Sections: taper_dx taper_dx_fine taper_dx_finest shortening_dx shortening_dx_fine
+# shortening_dx_finest taper_changes taper_V10
 # taper_weak_dx_fine taper_coulomb
 # taper_long spoint_long_dx taper_series_fine taper_weak_fine taper_changes2
 # taper_nominal taper_av2_cfl qs_auto qs_scatter spoint_dx spoint_weak_freeslip
@@ -45,6 +46,14 @@ for what in "${@:-taper_dx}"; do
       run "shortening_dx$dx" config/shortening_quick.ini --set particles.spacing=$dx \
           --set output.snapshot_shortening=0.005
     done ;;
+  shortening_dx_fine)   # the convergence line's other spacings (0.83 mm: ~30 min on one core)
+    for dx in 0.001875 0.000833333333333; do
+      run "shortening_dx${dx:0:11}" config/shortening_quick.ini --set particles.spacing=$dx \
+          --set output.snapshot_shortening=0.005
+    done ;;
+  shortening_dx_finest)   # 0.625 mm (~1 h on one core)
+    run shortening_dx0.000625 config/shortening_quick.ini --set particles.spacing=0.000625 \
+        --set output.snapshot_shortening=0.005 ;;
   taper_changes)   # one change at a time at the paper's spacing
     d="--set particles.spacing=0.00125"
     run taper_b0_dx0.00125_av0.1 $taper $d --set sph.av_alpha=0.1 --set sph.av_beta=0.1

@@ -1,7 +1,10 @@
 #!/usr/bin/python3
-"""Convergence of the beta = 0 all-sand taper with the spacing (issue 15):
-alpha at 12-14 cm of shortening of the runs taper_b0_dx<D> of
-benchmarks/accuracy/study.sh (taper_dx, taper_dx_fine, taper_dx_finest),
+"""Convergence with the spacing (issue 15) of the beta = 0 all-sand taper
+(--scene taper: the runs taper_b0_dx<D> of benchmarks/accuracy/study.sh
+taper_dx, taper_dx_fine, taper_dx_finest) or of the shortening benchmark
+(--scene shortening: shortening_dx<D> of shortening_dx, shortening_dx_fine,
+shortening_dx_finest, which also prints its forward thrusts' dips): alpha
+at 12-14 cm of shortening,
 by the 20-80 % fit, the toe-crest slope ((crest_y - layer top) /
 (crest_x - toe_x), the definition of the tables in docs/results.md) and
 the analysis's chord, with the least-squares line alpha = alpha_0 + b D
@@ -9,7 +12,7 @@ over all spacings and over the finest three (alpha_0 +- its standard
 error, the rms misfit). Prints markdown; with --figure PATH also draws
 alpha against D with the lines and the delivered and nominal alpha_min.
 
-  PYTHONPATH=python benchmarks/accuracy/convergence.py [RUNS_DIR] [--figure PNG]
+  PYTHONPATH=python benchmarks/accuracy/convergence.py [RUNS_DIR] [--scene S] [--figure PNG]
 """
 import argparse
 import csv
@@ -27,7 +30,9 @@ sys.path.insert(0, os.path.join(ROOT, "python"))
 from sandsph.critical_taper import critical_taper, delivered_friction  # noqa: E402
 from sandsph.analysis.wedges import toe_crest_slope  # noqa: E402
 
-YTOP = 0.0425   # the layer's top in config/taper_sand_quick.ini
+YTOP = 0.0425   # the layer's top in config/taper_sand_quick.ini and shortening_quick.ini
+PREFIX = {"taper": "taper_b0_dx", "shortening": "shortening_dx"}
+TITLE = {"taper": "β = 0 taper, all-sand base", "shortening": "shortening benchmark"}
 WINDOW = (0.1199, 0.1401)
 
 
@@ -59,14 +64,35 @@ def line(d, a):
     return float(coef[0]), float(math.sqrt(cov[0, 0])), float(coef[1]), float(math.sqrt(np.mean(res ** 2)))
 
 
+def print_thrusts(spacings, runs, pre):
+    """The forward thrusts of the analysis (summary.json) at each spacing:
+    how many, and the mean dip at the top of the first three and of the
+    later ones (the paper: 22.8 and 37 deg, Arthur's angle)."""
+    print("\n| Δ | forward thrusts | dip at the top, thrusts 1–3 | dip at the top, later thrusts (mean, range) |")
+    print("|---|---|---|---|")
+    for d in spacings:
+        run = os.path.join(runs, pre + next(n[len(pre):] for n in os.listdir(runs)
+                                            if n.startswith(pre) and float(n[len(pre):]) == d))
+        th = [t for t in json.load(open(os.path.join(run, "summary.json"))).get("thrusts", [])
+              if t["vergence"] == "forward"]
+        th.sort(key=lambda t: t["order"])
+        early = [t["dip_top"] for t in th[:3]]
+        late = [t["dip_top"] for t in th[3:]]
+        print("| %.3g mm | %d | %s | %s |" % (
+            1e3 * d, len(th), "%.1f°" % np.mean(early) if early else "–",
+            "%.1f° (%.1f–%.1f°)" % (np.mean(late), min(late), max(late)) if late else "–"))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("runs", nargs="?", default=os.path.join(ROOT, "runs", "accuracy"))
+    ap.add_argument("--scene", choices=sorted(PREFIX), default="taper")
     ap.add_argument("--figure")
     a = ap.parse_args()
+    pre = PREFIX[a.scene]
     pts = []
-    for run in glob.glob(os.path.join(a.runs, "taper_b0_dx*")):
-        m = re.fullmatch(r"taper_b0_dx([0-9.]+)", os.path.basename(run))
+    for run in glob.glob(os.path.join(a.runs, pre + "*")):
+        m = re.fullmatch(pre + r"([0-9.]+)", os.path.basename(run))
         if not m:
             continue
         r = measure(run)
@@ -74,7 +100,7 @@ def main():
             pts.append((float(m.group(1)),) + r)
     pts.sort()
     if len(pts) < 2:
-        sys.exit("convergence.py: fewer than two finished taper_b0_dx* runs in %s" % a.runs)
+        sys.exit("convergence.py: fewer than two finished %s* runs in %s" % (pre, a.runs))
     phi_eff, band = delivered_friction(32.0, 0.0)
     amin_dlv, amin_nom = critical_taper(phi_eff, band, 0.0)[0], critical_taper(32.0, 25.3, 0.0)[0]
     names = ("20–80 % fit", "toe–crest", "chord")
@@ -99,6 +125,8 @@ def main():
         print("| Δ → 0, α = α₀ + bΔ over %s | %s | |" % (label, " | ".join(cells)))
     print("\ndelivered α_min (φ_eff %.2f°, no-slip φ_b %.2f°): %.1f°; nominal (32°, 25.3°): %.1f°"
           % (phi_eff, band, amin_dlv, amin_nom))
+    if a.scene == "shortening":
+        print_thrusts([p[0] for p in pts], a.runs, pre)
     if a.figure:
         import matplotlib
         matplotlib.use("Agg")
@@ -114,7 +142,7 @@ def main():
         ax.set_xlabel("spacing Δ (mm)")
         ax.set_ylabel("α at 12–14 cm (deg)")
         ax.set_xlim(0, None)
-        ax.set_title("β = 0 taper, all-sand base (lines: least squares over all spacings)", fontsize=9)
+        ax.set_title("%s (lines: least squares over all spacings)" % TITLE[a.scene], fontsize=9)
         ax.legend(fontsize=7)
         fig.tight_layout()
         fig.savefig(a.figure, dpi=120)

@@ -11,7 +11,11 @@ stress to the base (0 = parallel to it), against Dahlen's psi_b at the base
 of a critical wedge of the delivered phi_eff and the given phi_b
 (docs/results.md, the weak-base series). A second table gives the
 signed angle (+: sigma_1 rising towards the mobile wall, as the surface
-does) of the sand on the cone in five bins from the toe to the wall.
+does) of the sand on the cone in five bins from the toe to the wall. A
+third table gives, in the middle of the wedge (30-70 % of the way from the
+toe to the wall), the sand's median in-plane friction and its share on the
+cone in fifths of the local height of the surface above the base (Dahlen's wedge: phi_eff and
+100 % at every height).
 
   PYTHONPATH=python benchmarks/accuracy/wedge_stress.py PHI_B RUN_DIR [RUN_DIR ...]
 """
@@ -31,7 +35,7 @@ phi_eff, _ = delivered_friction(32.0, 0.0)
 psi_b = 0.5 * math.degrees(math.asin(math.sin(math.radians(phi_b)) / math.sin(math.radians(phi_eff)))) \
     - 0.5 * phi_b
 print("Dahlen psi_b (phi_eff %.2f, phi_b %.1f): %.1f deg\n" % (phi_eff, phi_b, psi_b))
-along = []
+along, depth = [], []
 print("| run | wedge sand | on the cone | in-plane friction on the cone, median [10-90 %] | "
       "sigma_1 to the base, on the cone (median) | of it compressional (< 45 deg) |")
 print("|---|---|---|---|---|---|")
@@ -61,6 +65,20 @@ for run in sys.argv[2:]:
         m = high & (x > toe + a * (wall - toe)) & (x <= toe + b * (wall - toe))
         bins.append("%+.0f° (%d)" % (np.median(signed[m]), m.sum()) if m.any() else "–")
     along.append((run.rstrip("/").split("/")[-1], bins))
+    col = sand & (x > toe + 0.3 * (wall - toe)) & (x < toe + 0.7 * (wall - toe)) & (y > summ["base_top"])
+    # the height above the base relative to the local surface (the top sand of a 2-spacing column)
+    ib = np.floor((x - toe) / (2 * d)).astype(int)
+    top = np.full(ib.max() + 2 - min(ib.min(), 0), -np.inf)
+    np.maximum.at(top, ib[col] - min(ib.min(), 0), y[col])
+    zrel = (y - summ["base_top"]) / np.maximum(top[ib - min(ib.min(), 0)] - summ["base_top"], d)
+    h = y[col].max() - summ["base_top"]
+    on = F > -0.02 * np.abs(ALPHA_PHI * p)
+    cells = []
+    for k in range(5):
+        m = col & (zrel >= 0.2 * k) & (zrel < 0.2 * (k + 1) + (k == 4) * 1e-9)
+        cells.append("%.1f°, %.0f %%, %.2f" % (np.median(phim[m]), 100 * on[m].mean(),
+                                               np.median(sig[m, 0] / sig[m, 1])) if m.any() else "–")
+    depth.append((run.rstrip("/").split("/")[-1], 1e3 * h, cells))
     if not cone.any():
         print("| %s | %d | 0 | – | – | – |" % (run.rstrip("/").split("/")[-1], wedge.sum()))
         continue
@@ -73,3 +91,12 @@ print("| run | 0–20 % | 20–40 % | 40–60 % | 60–80 % | 80–100 % |")
 print("|---|---|---|---|---|---|")
 for name, bins in along:
     print("| %s | %s |" % (name, " | ".join(bins)))
+sp, c2 = math.sin(math.radians(phi_eff)), math.cos(math.radians(2 * psi_b))
+print("\nIn-plane friction of the sand (median), its share on the cone and sigma_xx / sigma_yy (median;"
+      " Rankine's passive state %.2f, Dahlen's critical wedge %.2f), 30-70 %% of the way from the toe to the"
+      " wall, by height above the base (fifths of the local height of the surface)\n"
+      % ((1 + sp) / (1 - sp), (1 + sp * c2) / (1 - sp * c2)))
+print("| run | highest | 0–20 % | 20–40 % | 40–60 % | 60–80 % | 80–100 % |")
+print("|---|---|---|---|---|---|---|")
+for name, h, cells in depth:
+    print("| %s | %.0f mm | %s |" % (name, h, " | ".join(cells)))

@@ -9,7 +9,7 @@
 # shortening_dx_finest taper_changes taper_V10
 # taper_weak_dx_fine taper_coulomb
 # taper_long spoint_long_dx taper_series_fine taper_weak_fine taper_changes2
-# taper_nominal taper_av2_cfl qs_auto qs_scatter spoint_dx spoint_weak_freeslip
+# taper_nominal taper_av2_cfl qs_auto qs_scatter spoint_dx spoint_weak_freeslip spoint_long_dx_fine
 # (see below). Wall times
 # are printed and kept in runs/accuracy/<name>/timings.json.
 set -euo pipefail
@@ -158,6 +158,12 @@ for what in "${@:-taper_dx}"; do
     for dx in 0.00125; do   # 1.875 mm does not divide the 5 mm film
       run "qs_spoint_auto_dx$dx" config/spoint_quick.ini --set particles.spacing=$dx \
           --set run.quasi_static=auto --set material.quartz_sand.young=5e6
+    done ;;
+  spoint_long_dx_fine)   # the double-length S-points at 0.83 mm under auto (6 rows of film and
+    # of weak layer; ~80 min each on one core): a third spacing for Tables 2-3's alpha_p, alpha_r
+    for sc in spoint_long_weak spoint_long; do
+      run "${sc}_auto_dx0.000833333" config/${sc}_paper.ini --set run.quasi_static=auto \
+          --set particles.spacing=0.000833333333333
     done ;;
   spoint_weak_freeslip)   # is the weak-base retro slope steepened by the no-slip mobile wall?
     for slip in noslip freeslip; do   # quick, 2.5 mm (both with the thin-film fix)

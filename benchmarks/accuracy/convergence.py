@@ -102,6 +102,9 @@ def main():
     if len(pts) < 2:
         sys.exit("convergence.py: fewer than two finished %s* runs in %s" % (pre, a.runs))
     phi_eff, band = delivered_friction(32.0, 0.0)
+    base = "no-slip φ_b"
+    if a.scene == "shortening":   # its décollement is in the microbeads (phi 21): their band friction
+        band, base = delivered_friction(21.0, 0.0)[1], "microbead band friction"
     amin_dlv, amin_nom = critical_taper(phi_eff, band, 0.0)[0], critical_taper(32.0, 25.3, 0.0)[0]
     names = ("20–80 % fit", "toe–crest", "chord")
     print("| Δ | %s | wall time |" % " | ".join(names))
@@ -123,8 +126,8 @@ def main():
             if label.startswith("all"):
                 fits.append((a0, b))
         print("| Δ → 0, α = α₀ + bΔ over %s | %s | |" % (label, " | ".join(cells)))
-    print("\ndelivered α_min (φ_eff %.2f°, no-slip φ_b %.2f°): %.1f°; nominal (32°, 25.3°): %.1f°"
-          % (phi_eff, band, amin_dlv, amin_nom))
+    print("\ndelivered α_min (φ_eff %.2f°, %s %.2f°): %.1f°; nominal (32°, 25.3°, the paper's): %.1f°"
+          % (phi_eff, base, band, amin_dlv, amin_nom))
     if a.scene == "shortening":
         print_thrusts([p[0] for p in pts], a.runs, pre)
     if a.figure:
@@ -137,7 +140,7 @@ def main():
             A = np.array([p[1][k] for p in pts])
             h = ax.plot(D, A, mk, label=name)[0]
             ax.plot(xs, fits[k][0] + fits[k][1] * xs, "-", color=h.get_color(), lw=0.8)
-        ax.axhline(amin_dlv, color="k", ls="--", lw=0.8, label="α_min, delivered sand")
+        ax.axhline(amin_dlv, color="k", ls="--", lw=0.8, label="α_min, delivered (%s)" % base)
         ax.axhline(amin_nom, color="k", ls=":", lw=0.8, label="α_min, nominal sand")
         ax.set_xlabel("spacing Δ (mm)")
         ax.set_ylabel("α at 12–14 cm (deg)")

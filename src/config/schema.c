@@ -248,6 +248,8 @@ static const struct config_enum_name geo_method_names[] = {
     {NULL, 0}};
 static const struct config_enum_name geo_k0_names[] = {
     {"elastic", sph_geo_k0_elastic}, {"jaky", sph_geo_k0_jaky}, {NULL, 0}};
+static const struct config_enum_name geo_unconverged_names[] = {
+    {"warn", sph_geo_unconverged_warn}, {"stop", sph_geo_unconverged_stop}, {NULL, 0}};
 static const struct config_enum_name geo_solver_names[] = {
     {"gmres", sph_geo_gmres}, {"bicgstab", sph_geo_bicgstab}, {NULL, 0}};
 
@@ -268,6 +270,12 @@ static const struct config_key geostatic_keys[] = {
     {.name = "max_steps", LONG, .unit = "steps", .def = "200000", GE(1),
      .offset = CFG(geo_max_steps),
      .doc = "at most this many relaxation steps (>= min_steps)"},
+    {.name = "on_not_converged", ENUM(geo_unconverged_names), .unit = "", .def = "warn",
+     .offset = CFG(geo_on_not_converged),
+     .doc = "when the stage ends unconverged (damped: max_steps reached; k0, implicit: "
+            "force_tol not reached): `warn` says so on stderr (also under --quiet) and "
+            "pushes on from the state reached; `stop` ends the run with status 1, the damped "
+            "stage after a checkpoint that a restart with a larger max_steps continues"},
     {.name = "method", ENUM(geo_method_names), .unit = "", .def = "damped",
      .offset = CFG(geo_method),
      .doc = "how the initial stress is made (docs/geostatic.md): `damped` relaxation; "

@@ -180,6 +180,9 @@ static int key_may_change(const char *section, const char *key) {
       !strcmp(section, "parallel") || !strcmp(section, "time"))
     return 1;
   if (!strcmp(section, "run")) return strcmp(key, "dimension") != 0; /* limits, name, progress */
+  /* a relaxation stopped unconverged continues with more steps */
+  if (!strcmp(section, "geostatic"))
+    return !strcmp(key, "max_steps") || !strcmp(key, "on_not_converged");
   return 0;
 }
 

@@ -68,6 +68,18 @@ void sph_message_at(int all_ranks, const char *fmt, ...) {
   fflush(stdout);
 }
 
+void sph_warning(const char *fmt, ...) {
+  if (sph_rank() != 0) return;
+  va_list ap;
+  va_start(ap, fmt);
+  fflush(stdout);
+  fputs("sandsph: warning: ", stderr);
+  vfprintf(stderr, fmt, ap);
+  fputc('\n', stderr);
+  va_end(ap);
+  fflush(stderr);
+}
+
 void *sph_malloc_at(const char *file, const char *func, int line, size_t n) {
   void *p = malloc(n ? n : 1);
   if (!p) sph_error_at(file, func, line, "out of memory allocating %zu bytes", n);

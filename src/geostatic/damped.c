@@ -68,11 +68,32 @@ int geostatic_run(struct sph_sim *s, struct sph_output *out) {
   }
   if (s->stop_requested && !converged) return 0; /* checkpointed: a restart continues here */
   if (out) output_series(out, &d);
+  char what[320];
+  snprintf(what, sizeof what, "after %ld steps (%.1f s wall): kinetic/(M g H) = %.3g (tol %.3g), "
+           "rms residual acceleration = %.3g g (tol %.3g)", s->step, MPI_Wtime() - t0, ke_rel,
+           c->geo_ke_tol, a_rel, c->geo_force_tol);
+  if (converged) {
+    sph_message("geostatic converged %s", what);
+  } else if (c->geo_on_not_converged == sph_geo_unconverged_stop) {
+    /* the relaxation so far is kept before the soil is stopped: a restart
+     * with a larger max_steps continues it (max_steps may change, config/write.c) */
+    char why[SPH_PATH_MAX + 640];
+    int n = snprintf(why, sizeof why, "geostatic stage NOT converged (max_steps = %ld reached) %s; "
+                     "[geostatic] on_not_converged = stop", c->geo_max_steps, what);
+    if (out) {
+      s->stop_requested = 1;
+      control_after_step(s, out); /* collective: the checkpoint of this step */
+      snprintf(why + n, sizeof why - n, ": a checkpoint of step %ld is in %s/checkpoints; "
+               "continue the relaxation with a larger [geostatic] max_steps and --restart %s",
+               s->total_steps, output_dir(out), output_dir(out));
+    }
+    sph_fail_all(s->rank == 0 ? why : NULL); /* every rank reduced the same diagnostics */
+  } else {
+    sph_warning("geostatic stage NOT converged (max_steps = %ld reached) %s; the push starts "
+                "from a state that is not at rest ([geostatic] on_not_converged = stop ends the "
+                "run here instead)", c->geo_max_steps, what);
+  }
   geostatic_come_to_rest(s);
-  sph_message("geostatic %s after %ld steps (%.1f s wall): kinetic/(M g H) = %.3g (tol %.3g), "
-              "rms residual acceleration = %.3g g (tol %.3g)",
-              converged ? "converged" : "NOT converged (max_steps reached)", s->step,
-              MPI_Wtime() - t0, ke_rel, c->geo_ke_tol, a_rel, c->geo_force_tol);
   return converged;
 }
 

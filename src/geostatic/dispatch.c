@@ -47,9 +47,21 @@ int geostatic_start(struct sph_sim *s, struct sph_output *out) {
   geostatic_residual(s, &r->a_rms, &r->a_max);
   r->wall = MPI_Wtime() - t0;
   const double g = c->gravity > 0 ? c->gravity : 1.0;
-  if (c->geo_method != sph_geo_damped) ok = r->a_rms / g < c->geo_force_tol;
   sph_message("geostatic %s done in %.2f s wall: the push starts with rms residual "
               "acceleration %.3g g, max %.3g g (explicit rates at rest)",
               m->name, r->wall, r->a_rms / g, r->a_max / g);
+  if (c->geo_method != sph_geo_damped) { /* (damped: said and acted on in damped.c) */
+    ok = r->a_rms / g < c->geo_force_tol;
+    if (!ok) {
+      char why[400];
+      snprintf(why, sizeof why, "geostatic %s: the rms residual acceleration %.3g g is above "
+               "[geostatic] force_tol = %.3g", m->name, r->a_rms / g, c->geo_force_tol);
+      if (c->geo_on_not_converged == sph_geo_unconverged_stop)
+        sph_fail_all(s->rank == 0 ? why : NULL); /* the report is the same on every rank */
+      sph_warning("%s; the push starts from a state that is not at rest (more settle_steps, "
+                  "or method damped, bring it down)", why);
+    }
+  }
+  r->converged = ok;
   return ok;
 }

@@ -14,3 +14,5 @@ if hypre_dep.found()
          env: geostatic_env, suite: 'geostatic', timeout: 120, is_parallel: false)
   endforeach
 endif
+test('geostatic-unconverged', python3, args: [files('check_unconverged.py'), sandsph_exe],
+     env: geostatic_env, suite: 'geostatic', timeout: 240, is_parallel: false)

@@ -20,7 +20,7 @@
 
 /* Sizes of the bookkeeping tables at the end of struct sph_config. */
 #define SPH_CONFIG_MAX_SECTIONS 16     /* sections in the schema */
-#define SPH_CONFIG_MAX_SECTION_KEYS 16 /* keys in one section */
+#define SPH_CONFIG_MAX_SECTION_KEYS 24 /* keys in one section */
 #define SPH_CONFIG_MAX_OVERRIDES 64    /* --set options */
 #define SPH_CONFIG_OVERRIDE_MAX 256    /* kept text of one --set, for messages */
 
@@ -29,6 +29,7 @@
 enum sph_geo_method { sph_geo_damped = 0, sph_geo_k0 = 1, sph_geo_implicit = 2 };
 enum sph_geo_k0 { sph_geo_k0_elastic = 0, sph_geo_k0_jaky = 1 };
 enum sph_geo_solver { sph_geo_gmres = 0, sph_geo_bicgstab = 1 };
+enum sph_geo_unconverged { sph_geo_unconverged_warn = 0, sph_geo_unconverged_stop = 1 };
 enum sph_shape { sph_shape_box = 0, sph_shape_polygon = 1, sph_shape_segment = 2 };
 enum sph_slip { sph_slip_noslip = 0, sph_slip_freeslip = 1, sph_slip_coulomb = 2 };
 enum sph_wall_stress { sph_wall_stress_diagonal = 0, sph_wall_stress_isotropic = 1 };
@@ -152,6 +153,7 @@ struct sph_config {
   double geo_ke_tol;           /* kinetic energy / (M g H) tolerance */
   double geo_force_tol;        /* rms residual acceleration / g tolerance */
   long geo_min_steps, geo_max_steps;
+  int geo_on_not_converged;    /* enum sph_geo_unconverged */
   int geo_method;              /* enum sph_geo_method */
   int geo_k0;                  /* method k0: enum sph_geo_k0 */
   long geo_settle_steps;       /* k0, implicit: damped steps after the initial state */

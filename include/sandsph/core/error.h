@@ -19,6 +19,9 @@ enum sph_exit {
 /* Informational line on stdout, rank 0 only unless sph_message_all. */
 #define sph_message(...) sph_message_at(0, __VA_ARGS__)
 #define sph_message_all(...) sph_message_at(1, __VA_ARGS__)
+/* "sandsph: warning: ..." on stderr, rank 0 only, also when quiet: a
+ * result the user must know of that does not stop the run. */
+void sph_warning(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 
 _Noreturn void sph_error_at(const char *file, const char *func, int line,
                             const char *fmt, ...)

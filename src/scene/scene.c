@@ -58,10 +58,14 @@ void scene_build(struct sph_sim *s, int *nerrors) {
   for (int j = 0; j < ny; j++)
     for (int i = 0; i < nx; i++) {
       double x = dom[0] + (i + 0.5) * dx, y = dom[2] + (j + 0.5) * dx;
-      int wall = -1;
+      int wall = -1, wall_inside = 0;
       for (int w = 0; w < c->nwalls && wall < 0; w++) {
         const struct wall_shape *sh = wall_shape_of(c->walls[w].shape);
-        if (sh->on_lattice && sh->on_lattice(&c->walls[w], x, y)) wall = w;
+        const int on = sh->on_lattice ? sh->on_lattice(&c->walls[w], dx, x, y) : 0;
+        if (on) {
+          wall = w;
+          wall_inside = on == 2;
+        }
       }
       int best = -1, tie = -1;
       for (int r = 0; r < c->nregions; r++) {
@@ -81,7 +85,7 @@ void scene_build(struct sph_sim *s, int *nerrors) {
                       c->regions[best].name, x, y, c->regions[best].priority);
         (*nerrors)++;
       }
-      if (wall >= 0 && best >= 0) {
+      if (wall >= 0 && best >= 0 && wall_inside) {
         if (!overlap_reported[SPH_MAX_REGIONS + wall]) {
           overlap_reported[SPH_MAX_REGIONS + wall] = 1;
           config_report(c, c->walls[wall].line, sec_name("wall", c->walls[wall].name), NULL,
@@ -90,7 +94,7 @@ void scene_build(struct sph_sim *s, int *nerrors) {
           (*nerrors)++;
         }
         continue;
-      }
+      } /* a point on the wall's face that a region also holds is the wall's */
       if (wall >= 0) {
         cand[n++] = (struct candidate){x, y, sph_kind_wall, wall, 0};
       } else if (best >= 0) {

@@ -3,8 +3,10 @@
  * side is put back, time/symplectic_euler.c). */
 #include "sandsph/walls/shapes.h"
 
-static int box_on_lattice(const struct sph_wall_config *w, double x, double y) {
-  return x >= w->box[0] && x <= w->box[1] && y >= w->box[2] && y <= w->box[3];
+static int box_on_lattice(const struct sph_wall_config *w, double dx, double x, double y) {
+  const double e = 1e-6 * dx;
+  if (x > w->box[0] + e && x < w->box[1] - e && y > w->box[2] + e && y < w->box[3] - e) return 2;
+  return x >= w->box[0] - e && x <= w->box[1] + e && y >= w->box[2] - e && y <= w->box[3] + e;
 }
 
 /* The normal points from the box towards the middle of the domain, across

@@ -11,6 +11,7 @@ foreach t : [
     ['dp-match', 'check_dp_match.py', []],
     ['stability-boundary', 'check_stability_boundary.py', []],
     ['determinism', 'check_determinism.py', []],
+    ['lattice-faces', 'check_lattice_faces.py', []],
   ]
   test('physics-' + t[0], python3,
        args: [files(t[1]), sandsph_exe] + t[2],

@@ -10,9 +10,12 @@
 
 struct wall_shape {
   int id; /* enum sph_shape */
-  /* Lattice shapes: 1 if the lattice point (x, y) is a particle of the
-   * wall (it then takes the point before any soil region). NULL: none. */
-  int (*on_lattice)(const struct sph_wall_config *w, double x, double y);
+  /* Lattice shapes: 2 if the lattice point (x, y) is inside the wall, 1
+   * if it lies on the wall's boundary (within a millionth of the spacing
+   * dx: a lattice point computed as (i + 1/2) dx rounds to either side of
+   * a face it lies on), 0 if outside. The wall takes the point before any
+   * soil region; only an inside point in a soil region is an overlap. */
+  int (*on_lattice)(const struct sph_wall_config *w, double dx, double x, double y);
   /* Placed shapes: the wall's particle positions (x0 y0 x1 y1 ...) into xy
    * (NULL: count only); returns their number. NULL: none. */
   int (*place)(const struct sph_wall_config *w, double dx, double *xy);

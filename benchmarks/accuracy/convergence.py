@@ -13,6 +13,11 @@ error, the rms misfit). Prints markdown; with --figure PATH also draws
 alpha against D with the lines and the delivered and nominal alpha_min.
 
   PYTHONPATH=python benchmarks/accuracy/convergence.py [RUNS_DIR] [--scene S] [--figure PNG]
+      [--window FROM TO]   (cm of shortening; default 12 14)
+
+The table also gives the toe's distance from the left wall's face at the
+window's end: the shortening benchmark's toe reaches the 35 cm box's end
+wall near 14 cm at the finer spacings.
 """
 import argparse
 import csv
@@ -33,12 +38,14 @@ from sandsph.analysis.wedges import toe_crest_slope  # noqa: E402
 YTOP = 0.0425   # the layer's top in config/taper_sand_quick.ini and shortening_quick.ini
 PREFIX = {"taper": "taper_b0_dx", "shortening": "shortening_dx"}
 TITLE = {"taper": "β = 0 taper, all-sand base", "shortening": "shortening benchmark"}
-WINDOW = (0.1199, 0.1401)
+WINDOW = [0.1199, 0.1401]
+XWALL = 0.0075  # the left wall's soil-facing face in both scenes
 
 
 def measure(run):
-    """(fit, toe-crest, chord) means over the window, wall s; None if the
-    run is not finished."""
+    """(fit, toe-crest, chord) means over the window, wall s, the toe's
+    distance from the left wall at the window's last snapshot (m); None if
+    the run is not finished."""
     f = os.path.join(run, "analysis.csv")
     if not (os.path.exists(f) and os.path.exists(os.path.join(run, "timings.json"))):
         return None
@@ -49,7 +56,7 @@ def measure(run):
     tc = np.mean([toe_crest_slope(r, YTOP) for r in win])
     chord = np.nanmean([float(r["alpha_mean"]) for r in win])
     wall = json.load(open(os.path.join(run, "timings.json"))).get("wall_s", float("nan"))
-    return (fit, tc, chord), wall
+    return (fit, tc, chord), wall, float(win[-1]["toe_x"]) - XWALL
 
 
 def line(d, a):
@@ -88,7 +95,9 @@ def main():
     ap.add_argument("runs", nargs="?", default=os.path.join(ROOT, "runs", "accuracy"))
     ap.add_argument("--scene", choices=sorted(PREFIX), default="taper")
     ap.add_argument("--figure")
+    ap.add_argument("--window", nargs=2, type=float, metavar=("FROM", "TO"), default=(12, 14))
     a = ap.parse_args()
+    WINDOW[:] = [a.window[0] / 100 - 1e-4, a.window[1] / 100 + 1e-4]
     pre = PREFIX[a.scene]
     pts = []
     for run in glob.glob(os.path.join(a.runs, pre + "*")):
@@ -107,10 +116,12 @@ def main():
         band, base = delivered_friction(21.0, 0.0)[1], "microbead band friction"
     amin_dlv, amin_nom = critical_taper(phi_eff, band, 0.0)[0], critical_taper(32.0, 25.3, 0.0)[0]
     names = ("20–80 % fit", "toe–crest", "chord")
-    print("| Δ | %s | wall time |" % " | ".join(names))
-    print("|---|---|---|---|---|")
-    for d, al, wall in pts:
-        print("| %.3g mm | %s | %.0f s |" % (1e3 * d, " | ".join("%.1f°" % v for v in al), wall))
+    print("α at %g–%g cm of shortening\n" % tuple(a.window))
+    print("| Δ | %s | toe to left wall at %g cm | wall time |" % (" | ".join(names), a.window[1]))
+    print("|---|---|---|---|---|---|")
+    for d, al, wall, toe in pts:
+        print("| %.3g mm | %s | %.1f cm | %.0f s |" % (1e3 * d, " | ".join("%.1f°" % v for v in al),
+                                                      100 * toe, wall))
     D = np.array([p[0] for p in pts]) * 1e3
     fits = []
     # pts run from the finest spacing to the coarsest
@@ -125,7 +136,7 @@ def main():
             cells.append("%.1f ± %.1f° (%.2f°/mm, rms %.1f°)" % (a0, se, b, rms))
             if label.startswith("all"):
                 fits.append((a0, b))
-        print("| Δ → 0, α = α₀ + bΔ over %s | %s | |" % (label, " | ".join(cells)))
+        print("| Δ → 0, α = α₀ + bΔ over %s | %s | | |" % (label, " | ".join(cells)))
     print("\ndelivered α_min (φ_eff %.2f°, %s %.2f°): %.1f°; nominal (32°, 25.3°, the paper's): %.1f°"
           % (phi_eff, base, band, amin_dlv, amin_nom))
     if a.scene == "shortening":
@@ -143,7 +154,7 @@ def main():
         ax.axhline(amin_dlv, color="k", ls="--", lw=0.8, label="α_min, delivered (%s)" % base)
         ax.axhline(amin_nom, color="k", ls=":", lw=0.8, label="α_min, nominal sand")
         ax.set_xlabel("spacing Δ (mm)")
-        ax.set_ylabel("α at 12–14 cm (deg)")
+        ax.set_ylabel("α at %g–%g cm (deg)" % tuple(a.window))
         ax.set_xlim(0, None)
         ax.set_title("%s (lines: least squares over all spacings)" % TITLE[a.scene], fontsize=9)
         ax.legend(fontsize=7)

@@ -159,8 +159,9 @@ for what in "${@:-taper_dx}"; do
       run "qs_spoint_auto_dx$dx" config/spoint_quick.ini --set particles.spacing=$dx \
           --set run.quasi_static=auto --set material.quartz_sand.young=5e6
     done ;;
-  spoint_long_dx_fine)   # the double-length S-points at 0.83 mm under auto (6 rows of film and
-    # of weak layer; ~80 min each on one core): a third spacing for Tables 2-3's alpha_p, alpha_r
+  spoint_long_dx_fine)   # the double-length S-points at 0.83 mm under auto (3 rows of film, 6 of
+    # weak layer; ~1 h each on one core): a third spacing for Tables 2-3's alpha_p, alpha_r. The
+    # 3.75 mm walls are 4.5 spacings: their faces lie on lattice points (docs/scenes.md, Regions)
     for sc in spoint_long_weak spoint_long; do
       run "${sc}_auto_dx0.000833333" config/${sc}_paper.ini --set run.quasi_static=auto \
           --set particles.spacing=0.000833333333333

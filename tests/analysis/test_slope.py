@@ -15,7 +15,9 @@ The toe tangents (alpha_tangent, ...: the steepest line from the toe bin
 to a bin at least a quarter of the run away): on the plane flanks never
 below the chord and within 4 d / run of the true slope (a column top
 within d/2 at each end of a quarter-run lever); on the convex retro flank
-the 35 deg face next to the backstop, within d over that face's run."""
+the 35 deg face next to the backstop, within d over that face's run. A
+partial column of a few low particles squeezed against the backstop does
+not become the retro flank's end (surface.envelope drops such an end bin)."""
 import time
 
 import numpy as np
@@ -107,6 +109,21 @@ for d in (0.0025, 0.00125):
               "flat crest, spacing %g mm: chords alpha_p_mean %.3f (%g, within %.2f), alpha_r_mean "
               "%.3f (%g, within %.2f)" % (1e3 * d, r["alpha_p_mean"], ap, tp + 0.2,
                                           r["alpha_r_mean"], arr, tr + 0.2))
+    # a few particles squeezed into a partial column against the backstop,
+    # low down (the 0.83 mm double S-point at 30 cm): not the flank's end
+    # (the flank without its last column, then 3 particles low in that column)
+    xl = X[keep].max()
+    k2 = keep & (X < xl - 0.5 * d)
+    r = wedges.doubly_vergent(X[k2], Y[k2], d, y0, x_max=0.4075)
+    Xs = np.r_[X[k2], np.full(3, xl)]
+    Ys = np.r_[Y[k2], y0 + d * np.arange(3.0)]
+    rs = wedges.doubly_vergent(Xs, Ys, d, y0, x_max=0.4075)
+    rep.check(all(abs(rs[k] - r[k]) < 1e-9 for k in ("alpha_r", "alpha_r_mean", "alpha_r_tangent",
+                                                      "toe_r_x")) and xl < 0.4075,
+              "flat crest, spacing %g mm: a partial column of 3 low particles at the backstop "
+              "changes no retro reading (chord %.3f / %.3f, tangent %.3f / %.3f)"
+              % (1e3 * d, rs["alpha_r_mean"], r["alpha_r_mean"], rs["alpha_r_tangent"],
+                 r["alpha_r_tangent"]))
 # a convex retro flank against a backstop (the weak-base double S-point at
 # 30 cm): 15 deg from the crest for 4 cm, then 35 deg down to the wall,
 # which cuts it above the layer. The 20-80 % height window lies mostly on

@@ -26,7 +26,11 @@ def envelope(x, y, spacing, xmin=None, xmax=None, despike=True):
     aligned with xmin (default: the soil's leftmost particle minus half a
     spacing, so that lattice columns fall in the middle of the bins). With
     `despike` a bin more than 1.5 spacings above both neighbours (a lone
-    particle thrown up) is lowered to the higher neighbour."""
+    particle thrown up) is lowered to the higher neighbour, and an end bin
+    more than 1.5 spacings below its neighbour is dropped: a partial column
+    of a few particles squeezed against a wall, which would otherwise be
+    the end of a flank cut off by that wall (at 0.83 mm it read 2.3 cm
+    below the flank and put the retro chord at 38 deg, its tangent at 63)."""
     x = np.asarray(x, float)
     y = np.asarray(y, float)
     if len(x) == 0:
@@ -46,6 +50,12 @@ def envelope(x, y, spacing, xmin=None, xmax=None, despike=True):
             m = max(nb)
             if ts[i] > m + 1.5 * spacing:
                 ts[i] = m
+        lo, hi = 0, len(ts)
+        if ts[0] < ts[1] - 1.5 * spacing:
+            lo = 1
+        if ts[-1] < ts[-2] - 1.5 * spacing:
+            hi -= 1
+        xs, ts = xs[lo:hi], ts[lo:hi]
     return xs, ts
 
 

@@ -62,6 +62,5 @@ int geostatic_start(struct sph_sim *s, struct sph_output *out) {
                   "or method damped, bring it down)", why);
     }
   }
-  r->converged = ok;
   return ok;
 }

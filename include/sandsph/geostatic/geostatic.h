@@ -19,7 +19,6 @@
 /* What the stage reached (filled by geostatic_start; identical on all ranks). */
 struct sph_geostatic_report {
   int method;
-  int converged;        /* damped: converged; k0, implicit: force_tol reached */
   double wall;          /* s, the whole stage */
   double a_rms, a_max;  /* m/s^2: residual acceleration of the explicit scheme at rest */
   long settle_steps;

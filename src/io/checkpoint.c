@@ -289,6 +289,61 @@ int checkpoint_candidates(const char *dir_or_file, char ***paths) {
   return k;
 }
 
+/* Rank 0, before the collective read: what the per-column checksums cannot
+ * see. Every particle column must hold exactly `total` values (a longer
+ * one would be read short, silently), and the ids must be a permutation of
+ * 0 .. total-1 (a repeated id would become two particles with one
+ * identity: the sort by (cell, gid) and every bit-identity claim rest on
+ * ids being unique). 0, or 2 (damaged) with the reason on stderr. */
+static int check_columns(hid_t file, const char *path, long long total) {
+  const char *const *names = particles_double_field_names();
+  const char *ids[] = {
+#define ID_NAME(f, t) #f,
+      SPH_PARTICLE_ID_FIELDS(ID_NAME)
+#undef ID_NAME
+  };
+  const int nd = sph_nfields, ni = (int)(sizeof ids / sizeof *ids);
+  for (int f = 0; f < nd + ni; f++) {
+    const char *name = f < nd ? names[f] : ids[f - nd];
+    hid_t d = H5Dopen2(file, name, H5P_DEFAULT);
+    hid_t sp = d >= 0 ? H5Dget_space(d) : -1;
+    hsize_t dims = 0;
+    const int rank = sp >= 0 ? H5Sget_simple_extent_dims(sp, &dims, NULL) : -1;
+    if (sp >= 0) H5Sclose(sp);
+    if (d >= 0) H5Dclose(d);
+    if (d < 0 || rank != 1) {
+      fprintf(stderr, "sandsph: --restart: %s: dataset %s is missing or damaged\n", path, name);
+      return 2;
+    }
+    if ((long long)dims != total) {
+      fprintf(stderr, "sandsph: --restart: %s: dataset %s holds %llu values for %lld particles\n",
+              path, name, (unsigned long long)dims, total);
+      return 2;
+    }
+  }
+  int64_t *gid = sph_malloc(((size_t)total + 1) * sizeof *gid);
+  unsigned char *seen = sph_calloc((size_t)total + 1, 1);
+  int status = h5_column_read(file, "gid", H5T_NATIVE_INT64, gid, 0, (hsize_t)total, H5P_DEFAULT)
+                   ? 2 : 0;
+  if (status)
+    fprintf(stderr, "sandsph: --restart: %s: dataset gid is damaged (failed its Fletcher32 "
+                    "checksum or cannot be read)\n", path);
+  for (long long i = 0; !status && i < total; i++) {
+    if (gid[i] < 0 || gid[i] >= total) {
+      fprintf(stderr, "sandsph: --restart: %s: particle %lld has id %lld, outside 0..%lld\n", path,
+              i, (long long)gid[i], total - 1);
+      status = 2;
+    } else if (seen[gid[i]]++) {
+      fprintf(stderr, "sandsph: --restart: %s: id %lld is held by two particles\n", path,
+              (long long)gid[i]);
+      status = 2;
+    }
+  }
+  free(gid);
+  free(seen);
+  return status;
+}
+
 int checkpoint_read(struct sph_sim *s, const char *path) {
   struct sph_particles *p = &s->p;
   int status = 0;
@@ -363,6 +418,7 @@ int checkpoint_read(struct sph_sim *s, const char *path) {
       total = (long long)dims;
       if (sp >= 0) H5Sclose(sp);
       if (d >= 0) H5Dclose(d);
+      if (!status) status = check_columns(file, path, total);
     }
     free(fmt);
     free(ver);

@@ -552,6 +552,15 @@ static int copy_file(const char *from, const char *to, const char *name) {
   return rc;
 }
 
+/* A scalar attribute of a snapshot: 0, or -1 if absent or unreadable. */
+static int attr_read(hid_t f, const char *name, hid_t mtype, void *v) {
+  if (H5Aexists(f, name) <= 0) return -1;
+  hid_t a = H5Aopen(f, name, H5P_DEFAULT);
+  const int rc = a >= 0 && H5Aread(a, mtype, v) >= 0 ? 0 : -1;
+  if (a >= 0) H5Aclose(a);
+  return rc;
+}
+
 int output_resume(struct sph_output *o, const char *from_dir, int nsnap, long step,
                   long series_rows) {
   int status = 0;
@@ -586,17 +595,22 @@ int output_resume(struct sph_output *o, const char *from_dir, int nsnap, long st
         fprintf(stderr, "[0] error: restart: snapshot %s is missing\n", path);
         status = 1;
       } else {
-        double v;
-        long long iv;
-        hid_t a = H5Aopen(f, "time", H5P_DEFAULT);
-        H5Aread(a, H5T_NATIVE_DOUBLE, &v), H5Aclose(a), e.time = v;
-        a = H5Aopen(f, "shortening", H5P_DEFAULT);
-        H5Aread(a, H5T_NATIVE_DOUBLE, &v), H5Aclose(a), e.shortening = v;
-        a = H5Aopen(f, "step", H5P_DEFAULT);
-        H5Aread(a, H5T_NATIVE_LLONG, &iv), H5Aclose(a), e.step = (long)iv;
-        a = H5Aopen(f, "n_particles", H5P_DEFAULT);
-        H5Aread(a, H5T_NATIVE_LLONG, &iv), H5Aclose(a), e.n = iv;
+        double t = 0, sh = 0;
+        long long step = 0, n = 0;
+        const char *bad = attr_read(f, "time", H5T_NATIVE_DOUBLE, &t)         ? "time"
+                          : attr_read(f, "shortening", H5T_NATIVE_DOUBLE, &sh) ? "shortening"
+                          : attr_read(f, "step", H5T_NATIVE_LLONG, &step)      ? "step"
+                          : attr_read(f, "n_particles", H5T_NATIVE_LLONG, &n)  ? "n_particles"
+                                                                              : NULL;
         H5Fclose(f);
+        if (bad) {
+          fprintf(stderr, "[0] error: restart: snapshot %s: attribute %s is missing or damaged\n",
+                  path, bad);
+          status = 1;
+          free(path);
+          break;
+        }
+        e.time = t, e.shortening = sh, e.step = (long)step, e.n = n;
         if (o->nsnap == o->snap_cap) {
           o->snap_cap = o->snap_cap ? 2 * o->snap_cap : 16;
           o->snaps = sph_realloc(o->snaps, o->snap_cap * sizeof *o->snaps);

@@ -8,13 +8,16 @@ from ckpt_0000001300.h5 and end bit-identical to the uninterrupted run.
 Damage: one bit flipped in the value of a soil particle (a low mantissa
 bit and an exponent bit) in x[0], v[0], sig[1], rho, eps_p; one bit in
 gid, kind, material of a soil particle; the file cut to half; garbage in
-the object header of the gid dataset.
+the object header of the gid dataset; and, rewritten with intact
+checksums, an id held by two particles and columns one value longer or
+shorter than the particle count.
 
 Fails now: flips are used silently (exit 0, another final state) or end
 in a "numerical blow-up" that blames the physics; truncation falls back
 with only an HDF5-DIAG line; the damaged gid header is refused after a
 long HDF5 stack without trying ckpt 1300 (checkpoint_read does not check
-H5Dopen2("gid")).
+H5Dopen2("gid")). Until issue 25 the repeated id and the longer column
+were used silently (exit 0, another final state or the same one).
 """
 import os
 import sys
@@ -67,6 +70,20 @@ def header(path):
         fh.write(b"\xa5" * 24)
 
 
+def rewrite(path, dataset, change):
+    """Replaces a dataset by change(values), checksummed as sandsph writes
+    it: damage that every per-column checksum passes."""
+    with h5py.File(path, "r+") as f:
+        v = change(f[dataset][...])
+        del f[dataset]
+        f.create_dataset(dataset, data=v, chunks=True, fletcher32=True)
+
+
+def repeat_id(v):
+    v[soil] = v[soil + 1]  # two particles, one identity
+    return v
+
+
 CASES = []
 for ds in ("x[0]", "v[0]", "sig[1]", "rho", "eps_p"):
     CASES.append(("%s mantissa bit" % ds, lambda p, ds=ds: flip(p, ds, 1, 3)))
@@ -76,8 +93,16 @@ CASES.append(("kind bit", lambda p: flip(p, "kind", 0, 1)))
 CASES.append(("material bit", lambda p: flip(p, "material", 0, 2)))
 CASES.append(("cut to half", truncate))
 CASES.append(("gid object header", header))
+# (what, damage, the reason the skip must give; None: any)
+CASES = [(w, d, None) for w, d in CASES]
+CASES.append(("a repeated id (checksums intact)", lambda p: rewrite(p, "gid", repeat_id),
+              "is held by two particles"))
+CASES.append(("rho one value longer than gid (checksums intact)",
+              lambda p: rewrite(p, "rho", lambda v: np.append(v, v[-1])), "dataset rho holds"))
+CASES.append(("marker one value shorter (checksums intact)",
+              lambda p: rewrite(p, "marker", lambda v: v[:-1]), "dataset marker holds"))
 
-for what, damage in CASES:
+for what, damage, reason in CASES:
     d = rellib.copy_run(ref, "corrupt")
     damage(os.path.join(d, "checkpoints", NEW))
     r = rellib.sandsph(exe, ["run", rellib.QUICK, "--restart", d] + ARGS, timeout=60)
@@ -88,9 +113,11 @@ for what, damage in CASES:
                                                    text[text.find("restarted from"):].split()[:3]]
     diff = rellib.compare_runs(ref, d) if r.returncode == 0 else ["exit %d" % r.returncode]
     stack = sum(1 for l in text.splitlines() if "HDF5-DIAG" in l or l.lstrip().startswith("#0"))
-    ok = r.returncode == 0 and bool(said) and used_old and not diff and stack == 0
-    rep.check(ok, "%s in %s: %s; %s; %s; HDF5 stack lines %d" % (
+    why = reason is None or reason in (r.stderr or "")
+    ok = r.returncode == 0 and bool(said) and why and used_old and not diff and stack == 0
+    rep.check(ok, "%s in %s: %s%s; %s; %s; HDF5 stack lines %d" % (
         what, NEW, "the skip is reported: " + said[0][:140] if said else "NOT reported",
+        "" if why else " WITHOUT the reason '%s'" % reason,
         "restarted from %s" % OLD if used_old else "did NOT fall back to %s" % OLD,
         "identical to the uninterrupted run" if not diff else "result: " + "; ".join(diff[:2])[:200],
         stack))

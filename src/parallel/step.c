@@ -16,6 +16,14 @@
 #include "sandsph/walls/walls.h"
 
 void step_init(struct sph_sim *s) {
+  /* The per-particle loops (rates, integrator, extrapolation) carry their
+   * own `omp parallel for` for the callers outside the step; inside the
+   * step's parallel region each must run on the calling thread alone, as
+   * the block it was given (a nested team would re-split a block that
+   * another thread's flags already order, and per-thread scratch indexed
+   * by omp_get_thread_num would collide). Nested parallelism is off by
+   * default, but OMP_MAX_ACTIVE_LEVELS / OMP_NESTED can turn it on. */
+  omp_set_max_active_levels(1);
   s->task_flags = sph_calloc(2 * ((size_t)s->grid.ncx + 2), sizeof *s->task_flags);
   s->task_epoch = 0;
   s->task_cols = sph_calloc((size_t)s->grid.ncx + 2, sizeof *s->task_cols);

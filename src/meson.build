@@ -19,7 +19,7 @@ module_uses = {
   'parallel': ['core', 'state', 'walls', 'sph', 'time'],
   'scene': ['core', 'config', 'state', 'walls', 'parallel'],
   'io': ['core', 'config', 'state', 'parallel'],
-  'control': ['core', 'state', 'io'],
+  'control': ['core', 'state', 'parallel', 'io'],
   'geostatic': ['core', 'state', 'walls', 'sph', 'parallel', 'io', 'control'],
   'run': ['core', 'state', 'walls', 'time', 'parallel', 'scene', 'io', 'control', 'geostatic'],
   'app': ['core', 'config', 'io', 'control', 'run'],
@@ -45,7 +45,7 @@ module_sources = {
   'scene': files('scene/scene.c'),
   'io': files('io/h5.c', 'io/snapshot.c', 'io/xdmf.c', 'io/series.c', 'io/checkpoint.c',
               'io/timings.c'),
-  'control': files('control/control.c'),
+  'control': files('control/control.c', 'control/stage.c'),
   'geostatic': files('geostatic/dispatch.c', 'geostatic/damped.c', 'geostatic/k0.c',
                      'geostatic/common.c') +
                (hypre_dep.found() ? files('geostatic/implicit/rows.c', 'geostatic/implicit/operator.c',

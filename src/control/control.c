@@ -14,15 +14,14 @@ static volatile sig_atomic_t signal_received = 0;
 
 /* This rank's part of the control flags (MAX-reduced): a signal on any
  * rank; the wall-clock limits on rank 0's clock. */
-static void control_local(const struct sph_sim *s, double f[4]) {
+static void control_local(const struct sph_sim *s, struct sph_control_flags *f) {
   const struct sph_config *c = &s->cfg;
   double now = MPI_Wtime();
-  f[0] = signal_received != 0;
-  f[1] = f[2] = f[3] = 0.0;
+  *f = (struct sph_control_flags){.signal = signal_received != 0};
   if (s->rank == 0) {
-    f[1] = c->max_wall_time > 0 && now - s->wall_start >= c->max_wall_time;
-    f[2] = c->ckpt_wall > 0 && now - s->wall_last_ckpt >= c->ckpt_wall;
-    f[3] = c->snapshot_wall > 0 && now - s->wall_last_snap >= c->snapshot_wall;
+    f->wall_limit = c->max_wall_time > 0 && now - s->wall_start >= c->max_wall_time;
+    f->ckpt_wall_due = c->ckpt_wall > 0 && now - s->wall_last_ckpt >= c->ckpt_wall;
+    f->snap_wall_due = c->snapshot_wall > 0 && now - s->wall_last_snap >= c->snapshot_wall;
   }
 }
 
@@ -45,21 +44,27 @@ void control_install_signal_handlers(void) {
 /* Cadence decisions that depend on a clock or a signal, agreed by all
  * ranks (rank 0's clock, any rank's signal) at every step. */
 static void control_flags(struct sph_sim *s) {
-  double f[4];
+  struct sph_control_flags f;
   if (s->control_step == s->total_steps && s->total_steps > 0) {
-    for (int q = 0; q < 4; q++) f[q] = s->control[q]; /* reduced with the step */
+    f = s->control; /* reduced with the step */
   } else {
-    control_local(s, f);
-    MPI_Allreduce(MPI_IN_PLACE, f, 4, MPI_DOUBLE, MPI_MAX, s->comm);
+    control_local(s, &f);
+    MPI_Allreduce(MPI_IN_PLACE, &f, (int)(sizeof f / sizeof(double)), MPI_DOUBLE, MPI_MAX,
+                  s->comm);
   }
-  if (f[0] > 0 || f[1] > 0) {
+  if (f.signal > 0 || f.wall_limit > 0) {
     if (!s->stop_requested)
       sph_message("%s: writing a checkpoint and stopping at step %ld",
-                  f[0] > 0 ? "signal received" : "run.max_wall_time reached", s->total_steps);
+                  f.signal > 0 ? "signal received" : "run.max_wall_time reached", s->total_steps);
     s->stop_requested = 1;
   }
-  s->ckpt_due = f[2] > 0;
-  s->snap_wall_due = f[3] > 0;
+  s->ckpt_due = f.ckpt_wall_due > 0;
+  s->snap_wall_due = f.snap_wall_due > 0;
+}
+
+void control_cadence_advance(double *next, double x, double slack, double interval) {
+  for (int k = 0; k < 1000 && *next <= x + slack; k++) *next += interval;
+  if (*next <= x + slack) *next = nextafter(x + slack, INFINITY);
 }
 
 /* After every step of either stage: checkpoints by steps, push time and
@@ -72,10 +77,7 @@ void control_after_step(struct sph_sim *s, struct sph_output *out) {
             (c->ckpt_steps > 0 && s->total_steps - s->last_ckpt_step >= c->ckpt_steps) ||
             (c->ckpt_time > 0 && s->stage == sph_stage_push && s->time >= s->next_ckpt_time);
   if (!due) return;
-  if (c->ckpt_time > 0) { /* bounded as the snapshot cadence (run/push.c) */
-    for (int k = 0; k < 1000 && s->next_ckpt_time <= s->time; k++) s->next_ckpt_time += c->ckpt_time;
-    if (s->next_ckpt_time <= s->time) s->next_ckpt_time = nextafter(s->time, INFINITY);
-  }
+  if (c->ckpt_time > 0) control_cadence_advance(&s->next_ckpt_time, s->time, 0.0, c->ckpt_time);
   double t0 = MPI_Wtime();
   s->series_rows = output_series_rows(out);
   if (checkpoint_write(s, output_dir(out), output_config_text(out))) { /* every rank knows */

@@ -5,11 +5,11 @@
 #include <math.h>
 #include <string.h>
 
+#include "sandsph/control/stage.h"
 #include "sandsph/core/error.h"
 #include "sandsph/geostatic/geostatic.h"
 #include "sandsph/parallel/diagnostics.h"
 #include "sandsph/parallel/halo.h"
-#include "sandsph/parallel/step.h"
 #include "sandsph/sph/rates.h"
 #include "sandsph/walls/walls.h"
 
@@ -67,14 +67,26 @@ double geostatic_density_from_stress(const struct sph_sim *s, int material,
   return m->rho0 * (1.0 - (sig[S_XX] + sig[S_YY] + sig[S_ZZ]) / (3.0 * m->K));
 }
 
-void geostatic_settle(struct sph_sim *s, struct sph_output *out, long steps) {
+static int settle_done(struct sph_sim *s, void *ctx) { return s->step >= *(long *)ctx; }
+
+static double settle_fraction(const struct sph_sim *s, void *ctx) {
+  return (double)s->step / (double)*(long *)ctx;
+}
+
+int geostatic_settle(struct sph_sim *s, struct sph_output *out, long steps) {
   const struct sph_config *c = &s->cfg;
   s->stage = sph_stage_geostatic;
   s->damping = c->geo_damping * s->c_max / s->h;
-  s->step = 0;
-  s->time = 0.0;
+  if (!s->settling) { /* else a restart inside the settle continues it */
+    s->step = 0;
+    s->time = 0.0;
+    s->settling = 1;
+  }
   const double t0 = MPI_Wtime();
-  for (long k = 0; k < steps; k++) step_advance(s);
+  const struct stage_ops stage = {.name = "settle", .ctx = &steps, .done = settle_done,
+                                  .fraction = settle_fraction};
+  if (stage_run(s, out, &stage) < 0) return -1; /* checkpointed inside the settle */
+  s->settling = 0;
   struct sph_diagnostics d;
   diagnostics_compute(s, &d);
   if (out && steps > 0) output_series(out, &d);
@@ -85,5 +97,5 @@ void geostatic_settle(struct sph_sim *s, struct sph_output *out, long steps) {
                 "rms acceleration in the last step = %.3g g",
                 steps, MPI_Wtime() - t0, d.kinetic / (d.mass * g * s->domain_height + 1e-300),
                 d.a_rms / g);
+  return 0;
 }
-

@@ -4,11 +4,10 @@
 #include <math.h>
 
 #include "sandsph/control/control.h"
+#include "sandsph/control/stage.h"
 #include "sandsph/core/error.h"
-#include "sandsph/core/progress.h"
 #include "sandsph/geostatic/geostatic.h"
 #include "sandsph/parallel/diagnostics.h"
-#include "sandsph/parallel/step.h"
 
 /* The push starts from rest; displacements are measured from here. */
 void geostatic_come_to_rest(struct sph_sim *s) {
@@ -22,6 +21,41 @@ void geostatic_come_to_rest(struct sph_sim *s) {
   s->v_max = 0.0;
 }
 
+/* The damped stage's own state (its hooks' context). */
+struct damped {
+  int converged;
+  double ke_rel, a_rel; /* kinetic/(M g H), rms residual acceleration / g: last test */
+  struct sph_diagnostics d;
+};
+
+enum { check_every = 20 }; /* steps between convergence tests */
+
+static void damped_test(struct sph_sim *s, struct damped *ds) {
+  const struct sph_config *c = &s->cfg;
+  const double g = c->gravity > 0 ? c->gravity : 1.0;
+  diagnostics_compute(s, &ds->d);
+  ds->ke_rel = ds->d.kinetic / (ds->d.mass * g * s->domain_height + 1e-300);
+  ds->a_rel = ds->d.a_rms / g;
+  ds->converged = s->step >= c->geo_min_steps && ds->ke_rel < c->geo_ke_tol &&
+                  ds->a_rel < c->geo_force_tol;
+}
+
+static int damped_done(struct sph_sim *s, void *ctx) {
+  return ((struct damped *)ctx)->converged || s->step >= s->cfg.geo_max_steps;
+}
+
+static void damped_after_step(struct sph_sim *s, struct sph_output *out, void *ctx) {
+  struct damped *ds = ctx;
+  if (s->step % check_every != 0 && s->step != s->cfg.geo_max_steps) return;
+  damped_test(s, ds);
+  if (out && s->step % (check_every * 10) == 0) output_series(out, &ds->d);
+}
+
+static double damped_fraction(const struct sph_sim *s, void *ctx) {
+  (void)ctx;
+  return (double)s->step / s->cfg.geo_max_steps;
+}
+
 int geostatic_run(struct sph_sim *s, struct sph_output *out) {
   const struct sph_config *c = &s->cfg;
   s->stage = sph_stage_geostatic;
@@ -30,43 +64,21 @@ int geostatic_run(struct sph_sim *s, struct sph_output *out) {
     s->step = 0;
     s->time = 0.0;
   }
-  const int check_every = 20;
-  const double g = c->gravity > 0 ? c->gravity : 1.0;
-  struct sph_diagnostics d = {0};
-  struct sph_progress pr;
-  progress_start(&pr, s->quiet ? 0 : c->progress_interval,
-                 (double)(s->n_soil_global + s->n_wall_global), s->total_steps);
   double t0 = MPI_Wtime();
-  int converged = 0;
-  double ke_rel = 0, a_rel = 0;
+  struct damped ds = {0};
   /* The convergence test of a step comes before its checkpoint, so a run
    * resumed from the checkpoint of step k repeats the test of k (state
    * only: its series row was written before the checkpoint) and, if it
    * converged there, continues exactly as the uninterrupted run did. */
-  const int resume_check = s->resumed && s->step > 0 &&
-                           (s->step % check_every == 0 || s->step == c->geo_max_steps);
-  if (resume_check) {
-    diagnostics_compute(s, &d);
-    ke_rel = d.kinetic / (d.mass * g * s->domain_height + 1e-300);
-    a_rel = d.a_rms / g;
-    converged = s->step >= c->geo_min_steps && ke_rel < c->geo_ke_tol && a_rel < c->geo_force_tol;
-  }
-  while (!converged && s->step < c->geo_max_steps && !s->stop_requested) {
-    step_advance(s);
-    if (s->step % check_every == 0 || s->step == c->geo_max_steps) {
-      diagnostics_compute(s, &d);
-      ke_rel = d.kinetic / (d.mass * g * s->domain_height + 1e-300);
-      a_rel = d.a_rms / g;
-      if (out && s->step % (check_every * 10) == 0) output_series(out, &d);
-      converged = s->step >= c->geo_min_steps && ke_rel < c->geo_ke_tol &&
-                  a_rel < c->geo_force_tol;
-    }
-    control_after_step(s, out);
-    if (converged) break;
-    progress_report(&pr, "geostatic", s->total_steps, 0.0, 0.0, s->dt,
-                    (double)s->step / c->geo_max_steps, 0);
-  }
-  if (s->stop_requested && !converged) return 0; /* checkpointed: a restart continues here */
+  if (s->resumed && s->step > 0 && (s->step % check_every == 0 || s->step == c->geo_max_steps))
+    damped_test(s, &ds);
+  const struct stage_ops stage = {.name = "geostatic", .ctx = &ds, .done = damped_done,
+                                  .after_step = damped_after_step, .fraction = damped_fraction};
+  const int stopped = stage_run(s, out, &stage) < 0;
+  const int converged = ds.converged;
+  const double ke_rel = ds.ke_rel, a_rel = ds.a_rel;
+  struct sph_diagnostics d = ds.d;
+  if (stopped && !converged) return 0; /* checkpointed: a restart continues here */
   if (out) output_series(out, &d);
   char what[320];
   snprintf(what, sizeof what, "after %ld steps (%.1f s wall): kinetic/(M g H) = %.3g (tol %.3g), "

@@ -42,8 +42,17 @@ int geostatic_start(struct sph_sim *s, struct sph_output *out) {
   const struct geostatic_method *m = method_of(c->geo_method);
   if (!m) /* config_load rejects an unknown or unbuilt method before */
     sph_error("internal: [geostatic] method %d is not in this build", c->geo_method);
-  int ok = m->run(s, out, r);
-  if (s->stop_requested && !ok) return 0; /* stopped inside, checkpointed: no report */
+  int ok;
+  if (s->resumed && s->settling) { /* a restart inside the settle of k0 / implicit */
+    sph_message("geostatic %s: continuing its settle at step %ld of %ld", m->name, s->step,
+                c->geo_settle_steps);
+    ok = geostatic_settle(s, out, c->geo_settle_steps) == 0;
+  } else {
+    ok = m->run(s, out, r);
+  }
+  /* stopped inside (damped: unconverged; any method: in its settle),
+   * checkpointed: no report */
+  if (s->stop_requested && (s->settling || !ok)) return 0;
   geostatic_residual(s, &r->a_rms, &r->a_max);
   r->wall = MPI_Wtime() - t0;
   const double g = c->gravity > 0 ? c->gravity : 1.0;

@@ -31,7 +31,7 @@
 enum {
   C_STAGE, C_STEP, C_TOTAL_STEPS, C_TIME, C_DT, C_VMAX, C_AMAX, C_DAMPING, C_SHORTENING,
   C_REBUILDS, C_REBALANCES, C_MIGRATED, C_NEXT_SH, C_NEXT_T, C_NSNAP, C_NEXT_CKPT_T,
-  C_NRANKS, C_SERIES_ROWS, C_COUNT
+  C_NRANKS, C_SERIES_ROWS, C_SETTLING, C_COUNT
 };
 
 /* A checksum of the scalar state (the columns carry HDF5's Fletcher32). */
@@ -65,6 +65,7 @@ static void state_pack(const struct sph_sim *s, double *v) {
   v[C_NEXT_CKPT_T] = s->next_ckpt_time;
   v[C_NRANKS] = s->nranks;
   v[C_SERIES_ROWS] = (double)s->series_rows;
+  v[C_SETTLING] = s->settling;
 }
 
 static void state_unpack(struct sph_sim *s, const double *v) {
@@ -85,6 +86,7 @@ static void state_unpack(struct sph_sim *s, const double *v) {
   s->next_ckpt_time = v[C_NEXT_CKPT_T];
   s->last_ckpt_step = s->total_steps;
   s->series_rows = (long)v[C_SERIES_ROWS]; /* -1: a checkpoint from before it was kept */
+  s->settling = v[C_SETTLING] > 0;         /* -1 (older files): not in a settle */
 }
 
 
@@ -402,7 +404,7 @@ int checkpoint_read(struct sph_sim *s, const char *path) {
       unsigned long long sum = 0;
       if (!status && H5Aexists(file, "state_checksum") > 0) { /* older files have none */
         hid_t c = H5Aopen(file, "state_checksum", H5P_DEFAULT);
-        if (c < 0 || H5Aread(c, H5T_NATIVE_ULLONG, &sum) < 0 || sum != state_checksum(st, C_COUNT)) {
+        if (c < 0 || H5Aread(c, H5T_NATIVE_ULLONG, &sum) < 0 || sum != state_checksum(st, (int)nst)) {
           fprintf(stderr, "sandsph: --restart: %s: the run state fails its checksum\n", path);
           status = 2;
         }

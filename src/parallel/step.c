@@ -327,18 +327,24 @@ void step_advance(struct sph_sim *s) {
   for (int k = 0; k < nb; k++)
     if (bad[k] != SIZE_MAX) report_blow_up(s, bad[k]);
   double t4 = MPI_Wtime();
-  double red[9] = {m[0], m[1], m[2]};
-  if (s->control_sample) s->control_sample(s, red + 3);
-  else red[3] = red[4] = red[5] = red[6] = 0.0;
+  /* the step's one reduction (MAX over the ranks) */
+  struct {
+    double disp2, v2, a2;           /* maxima of the step (walls before their move) */
+    struct sph_control_flags flags; /* control/: signals, wall-clock limits */
+    double disp2_moved;             /* displacement^2 with the walls moved */
+    double failed;                  /* a rank found a blow-up (s->failure) */
+  } red = {.disp2 = m[0], .v2 = m[1], .a2 = m[2], .disp2_moved = m[3],
+           .failed = s->failure[0] != 0};
+  _Static_assert(sizeof red % sizeof(double) == 0, "the reduction is doubles only");
+  if (s->control_sample) s->control_sample(s, &red.flags);
+  MPI_Allreduce(MPI_IN_PLACE, &red, (int)(sizeof red / sizeof(double)), MPI_DOUBLE, MPI_MAX,
+                s->comm);
+  if (red.failed > 0) sph_fail_all(s->failure[0] ? s->failure : NULL);
+  m[0] = red.disp2, m[1] = red.v2, m[2] = red.a2;
+  s->control = red.flags;
   /* the neighbour lists stay valid while every particle, the walls at
    * their new positions included, is within skin/2 of xr */
-  red[7] = m[3];
-  red[8] = s->failure[0] != 0;
-  MPI_Allreduce(MPI_IN_PLACE, red, 9, MPI_DOUBLE, MPI_MAX, s->comm);
-  if (red[8] > 0) sph_fail_all(s->failure[0] ? s->failure : NULL);
-  for (int q = 0; q < 3; q++) m[q] = red[q];
-  for (int q = 0; q < 4; q++) s->control[q] = red[3 + q];
-  if (!(2.0 * sqrt(red[7]) < s->skin)) s->nlist.valid = 0;
+  if (!(2.0 * sqrt(red.disp2_moved) < s->skin)) s->nlist.valid = 0;
   s->control_step = s->total_steps + 1;
   s->v_max = sqrt(m[1]);
   s->a_max = sqrt(m[2]);

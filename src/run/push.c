@@ -7,21 +7,18 @@
 #include <string.h>
 
 #include "sandsph/control/control.h"
+#include "sandsph/control/stage.h"
 #include "sandsph/core/error.h"
-#include "sandsph/core/progress.h"
 #include "sandsph/geostatic/geostatic.h"
 #include "sandsph/io/timings.h"
 #include "sandsph/parallel/diagnostics.h"
-#include "sandsph/parallel/step.h"
 
-/* next <- the first point of the cadence beyond x + slack, by the same
- * additions as always (so snapshot steps do not change); an interval too
- * small to advance next in double precision stops after 1000 additions
- * with next just beyond x: at most one output per step, never a hang. */
-static void cadence_advance(double *next, double x, double slack, double interval) {
-  for (int k = 0; k < 1000 && *next <= x + slack; k++) *next += interval;
-  if (*next <= x + slack) *next = nextafter(x + slack, INFINITY);
-}
+/* The push stage's own state (its hooks' context). */
+struct push {
+  long max_steps;  /* --max-steps (0: none) */
+  int wrote_last;  /* a snapshot of the current step is written */
+  struct sph_diagnostics d;
+};
 
 static int push_done(const struct sph_sim *s, long max_steps) {
   const struct sph_config *c = &s->cfg;
@@ -65,30 +62,6 @@ static void quasi_static_check(struct sph_sim *s, const struct sph_diagnostics *
   s->qs_warned = 1;
 }
 
-/* Where the fastest soil particle is, for the blow-up message: each rank
- * finds its own (owned cell columns), MPI_MAXLOC picks the rank (the
- * lowest on a tie), and that rank writes "particle ID at (x, y) with
- * velocity (vx, vy), material M" into where. Collective. */
-static void fastest_particle(const struct sph_sim *s, char *where, size_t n) {
-  const struct sph_particles *p = &s->p;
-  const struct sph_grid *g = &s->grid;
-  const int ncol = g->col_hi - g->col_lo, ncy = g->ncy;
-  size_t best = SIZE_MAX;
-  double v2max = -1.0;
-  for (size_t i = g->cell_start[ncy]; i < g->cell_start[(ncol + 1) * ncy]; i++) {
-    if (p->kind[i] != sph_kind_soil) continue;
-    const double v2 = p->v[0][i] * p->v[0][i] + p->v[1][i] * p->v[1][i];
-    if (v2 > v2max) v2max = v2, best = i;
-  }
-  struct { double v; int rank; } in = {v2max, s->rank}, out;
-  MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MAXLOC, s->comm);
-  where[0] = 0;
-  if (out.rank == s->rank && best != SIZE_MAX)
-    snprintf(where, n, "particle %lld at (%g, %g) with velocity (%g, %g) m/s, material '%s'",
-             (long long)p->gid[best], p->x[0][best], p->x[1][best], p->v[0][best],
-             p->v[1][best], s->cfg.materials[p->material[best]].name);
-}
-
 /* The push starts from rest at time 0, displacements measured from here. */
 static void push_start(struct sph_sim *s, struct sph_output *out) {
   const struct sph_config *c = &s->cfg;
@@ -110,14 +83,53 @@ static void push_start(struct sph_sim *s, struct sph_output *out) {
   }
 }
 
+static int push_stage_done(struct sph_sim *s, void *ctx) {
+  return push_done(s, ((struct push *)ctx)->max_steps);
+}
+
+static double push_stage_fraction(const struct sph_sim *s, void *ctx) {
+  return push_fraction(s, ((struct push *)ctx)->max_steps);
+}
+
+/* After each push step: the series row and the snapshot when due. */
+static void push_after_step(struct sph_sim *s, struct sph_output *out, void *ctx) {
+  const struct sph_config *c = &s->cfg;
+  struct push *ps = ctx;
+  ps->wrote_last = 0;
+  int snap = s->snap_wall_due;
+  if (s->shortening >= s->next_snap_shortening - 1e-12) {
+    snap = 1;
+    control_cadence_advance(&s->next_snap_shortening, s->shortening, 1e-12,
+                            c->snapshot_shortening);
+  }
+  if (s->time >= s->next_snap_time) {
+    snap = 1;
+    control_cadence_advance(&s->next_snap_time, s->time, 0.0, c->snapshot_time);
+  }
+  if (out && (snap || s->step % c->series_interval == 0)) {
+    diagnostics_compute(s, &ps->d);
+    output_series(out, &ps->d);
+    quasi_static_check(s, &ps->d);
+    if (snap) {
+      double t0 = MPI_Wtime();
+      output_snapshot(out, &s->p, &ps->d);
+      s->snapshots_written++;
+      s->t_output += MPI_Wtime() - t0;
+      s->t_snap += MPI_Wtime() - t0;
+      s->n_snap++;
+      s->wall_last_snap = MPI_Wtime();
+      ps->wrote_last = 1;
+    }
+  }
+}
+
 long simulation_run(struct sph_sim *s, struct sph_output *out, long max_steps) {
   const struct sph_config *c = &s->cfg;
-  struct sph_diagnostics d;
   s->wall_start = s->wall_last_ckpt = s->wall_last_snap = MPI_Wtime();
   s->stop_requested = 0;
   const int resumed_in_push = s->resumed && s->stage == sph_stage_push;
   if (s->stage == sph_stage_geostatic) {
-    geostatic_start(s, out); /* by [geostatic] method; a resumed damped stage continues */
+    geostatic_start(s, out); /* by [geostatic] method; a resumed stage continues */
     if (s->stop_requested) return -1;
     push_start(s, out);
   } else if (!s->resumed) {
@@ -128,73 +140,22 @@ long simulation_run(struct sph_sim *s, struct sph_output *out, long max_steps) {
   s->t_snap = s->t_ckpt = 0.0;
   s->n_snap = s->n_ckpt = 0;
   s->halo.bytes_sent = 0.0;
-  struct sph_progress pr;
-  progress_start(&pr, s->quiet ? 0 : c->progress_interval,
-                 (double)(s->n_soil_global + s->n_wall_global), s->total_steps);
-  double vwall = 0.0;
-  for (int w = 0; w < s->nwalls; w++)
-    vwall = fmax(vwall, hypot(s->walls[w].velocity[0], s->walls[w].velocity[1]));
-  const double v_limit = 10.0 * (vwall + sqrt(2.0 * c->gravity * s->domain_height) + 1e-3);
-  const double dt_floor = 1e-4 * c->cfl * s->h / s->c_max;
   double t_start = MPI_Wtime();
   long steps_start = s->step;
   /* a run resumed from the checkpoint of its last step still owes its
    * final snapshot unless one was written at that step */
-  int wrote_last = !resumed_in_push || output_last_snapshot_step(out) == s->total_steps;
-  while (!push_done(s, max_steps)) {
-    step_advance(s);
-    char why[768] = "";
-    if (s->v_max > v_limit) {
-      char where[256];
-      fastest_particle(s, where, sizeof where); /* collective: v_max is global */
-      if (where[0])
-        snprintf(why, sizeof why, "numerical blow-up at step %ld (t = %g s, shortening %.4g cm): "
-                  "the fastest particle moves at %g m/s, more than 10x free fall from the domain "
-                  "height plus the wall speed (%g m/s): kinetic energy grows without load. It is "
-                  "%s. Reduce [time] cfl, or look at that place in the last snapshot.",
-                  s->total_steps, s->time, 100.0 * s->shortening, s->v_max, v_limit / 10, where);
-      sph_fail_all(where[0] ? why : NULL); /* the owner of the fastest particle says it */
-    }
-    if (c->dt_fixed <= 0 && s->dt < dt_floor)
-      snprintf(why, sizeof why, "numerical blow-up at step %ld (t = %g s): the time step collapsed to %g s "
-                "(< 1e-4 of the elastic CFL step); max |a| = %g m/s^2",
-                s->total_steps, s->time, s->dt, s->a_max);
-    if (why[0]) sph_fail_all(s->rank == 0 ? why : NULL); /* dt: a global value */
-    wrote_last = 0;
-    int snap = s->snap_wall_due;
-    if (s->shortening >= s->next_snap_shortening - 1e-12) {
-      snap = 1;
-      cadence_advance(&s->next_snap_shortening, s->shortening, 1e-12, c->snapshot_shortening);
-    }
-    if (s->time >= s->next_snap_time) {
-      snap = 1;
-      cadence_advance(&s->next_snap_time, s->time, 0.0, c->snapshot_time);
-    }
-    if (out && (snap || s->step % c->series_interval == 0)) {
-      diagnostics_compute(s, &d);
-      output_series(out, &d);
-      quasi_static_check(s, &d);
-      if (snap) {
-        double t0 = MPI_Wtime();
-        output_snapshot(out, &s->p, &d);
-        s->snapshots_written++;
-        s->t_output += MPI_Wtime() - t0;
-        s->t_snap += MPI_Wtime() - t0;
-        s->n_snap++;
-        s->wall_last_snap = MPI_Wtime();
-        wrote_last = 1;
-      }
-    }
-    control_after_step(s, out);
-    if (s->stop_requested) return -1;
-    progress_report(&pr, "push", s->total_steps, s->time, s->shortening, s->dt,
-                    push_fraction(s, max_steps), 0);
-  }
+  struct push ps = {.max_steps = max_steps,
+                    .wrote_last = !resumed_in_push ||
+                                  output_last_snapshot_step(out) == s->total_steps};
+  const struct stage_ops stage = {.name = "push", .ctx = &ps, .done = push_stage_done,
+                                  .after_step = push_after_step,
+                                  .fraction = push_stage_fraction};
+  if (stage_run(s, out, &stage) < 0) return -1;
   double wall = MPI_Wtime() - t_start;
-  if (out && !wrote_last) {
-    diagnostics_compute(s, &d);
-    if (s->step % c->series_interval != 0) output_series(out, &d); /* else just written */
-    output_snapshot(out, &s->p, &d);
+  if (out && !ps.wrote_last) {
+    diagnostics_compute(s, &ps.d);
+    if (s->step % c->series_interval != 0) output_series(out, &ps.d); /* else just written */
+    output_snapshot(out, &s->p, &ps.d);
     s->snapshots_written++;
   }
   long migrated = s->migrated, contacts = s->wall_contacts;

@@ -16,3 +16,7 @@ if hypre_dep.found()
 endif
 test('geostatic-unconverged', python3, args: [files('check_unconverged.py'), sandsph_exe],
      env: geostatic_env, suite: 'geostatic', timeout: 240, is_parallel: false)
+# the settle of k0 / implicit obeys signals and the checkpoint cadence, and
+# a restart inside it continues it (control/stage.c)
+test('geostatic-settle-stop', python3, args: [files('check_settle_stop.py'), sandsph_exe],
+     env: geostatic_env, suite: 'geostatic', timeout: 180, is_parallel: false)

@@ -60,8 +60,11 @@ void geostatic_residual(struct sph_sim *s, double *a_rms, double *a_max);
  * increment from the current state); returns how many moved (global). */
 long geostatic_project(struct sph_sim *s);
 /* `steps` damped explicit steps with the walls at rest, then v = 0 and the
- * displacement reference x0 = x, as at the end of the damped method. */
-void geostatic_settle(struct sph_sim *s, struct sph_output *out, long steps);
+ * displacement reference x0 = x, as at the end of the damped method. A
+ * signal or the wall-time limit stops it after a checkpoint (returns -1,
+ * s->settling stays set); a restart from that checkpoint continues the
+ * settle (geostatic_start) and ends bit-identical. 0 when done. */
+int geostatic_settle(struct sph_sim *s, struct sph_output *out, long steps);
 /* rho = rho0 (1 - tr(eps)) from an elastic stress (plane strain, eps_zz = 0). */
 double geostatic_density_from_stress(const struct sph_sim *s, int material,
                                      const double sig[6]);

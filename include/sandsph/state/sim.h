@@ -58,6 +58,17 @@ struct sph_halo {
 
 struct sph_integrator;
 
+/* The decisions between steps that depend on a clock or a signal, each
+ * 0 or 1 and MAX-reduced over the ranks (a signal on any rank, the clocks
+ * of rank 0), so that every rank decides the same (control/control.c).
+ * Doubles only: they travel in the step's one MPI_DOUBLE reduction. */
+struct sph_control_flags {
+  double signal;        /* a stop signal arrived */
+  double wall_limit;    /* [run] max_wall_time reached */
+  double ckpt_wall_due; /* [checkpoint] every_wall elapsed */
+  double snap_wall_due; /* [output] snapshot_wall elapsed */
+};
+
 /* What the pair loop reads of a neighbour j, computed once per step for
  * every local particle by sph_rates_prepare (sph/rates.c) with the very
  * operations the loop did per pair: x, the velocity the soil sees (v of
@@ -129,6 +140,7 @@ struct sph_sim {
   double next_snap_shortening, next_snap_time;
   int snapshots_written;
   int resumed;          /* state came from a checkpoint */
+  int settling;         /* in the settle of k0 / implicit (geostatic_settle; checkpointed) */
   double next_ckpt_time;
   long last_ckpt_step;
   long series_rows;     /* rows of series.csv at the last checkpoint (-1: unknown) */
@@ -137,8 +149,8 @@ struct sph_sim {
   /* control flags (signal, wall-time limits) reduced with the step's
    * maxima, so a step costs one Allreduce; valid for control_step only.
    * control_sample (set by control/) fills this rank's part; NULL: none. */
-  void (*control_sample)(const struct sph_sim *s, double f[4]);
-  double control[4];
+  void (*control_sample)(const struct sph_sim *s, struct sph_control_flags *f);
+  struct sph_control_flags control;
   long control_step;
   double wall_start, wall_last_ckpt, wall_last_snap;
   char failure[640];    /* why this rank stops the run (check_state), "" if fine */

@@ -3,9 +3,11 @@
 with a snapshot every 1 mm (5 snapshots, a few seconds on one rank). The
 MP4 (ffmpeg) has one frame per snapshot, every frame the same size, H.264;
 the GIF (Pillow, no ffmpeg needed) too; an unknown field and a bad
-extension fail with exit 2 and a message. Without ffmpeg the MP4 checks
-are skipped with a message (install: apt-get install ffmpeg, or
-scripts/install-deps), the rest still runs.
+extension fail with exit 2 and a message. Without ffmpeg (or with
+SANDSPH_FFMPEG=none) the MP4 checks cannot run: the rest still runs, and
+the test exits 77 (meson's SKIP) with the reason unless a check failed.
+ffmpeg is in scripts/install-deps, and ffprobe comes with it: with ffmpeg
+present the MP4 checks run and a missing ffprobe fails.
 
 Usage: check_movie.py SANDSPH_EXE CONFIG_DIR TOOLS_DIR OUTDIR
 """
@@ -48,9 +50,10 @@ def movie(*args):
 
 
 frames = os.path.join(out, "frames")
-if pm.ffmpeg() is None:
-    print("movie: SKIP: ffmpeg is not installed, the MP4 checks are skipped "
-          "(apt-get install ffmpeg, or scripts/install-deps)")
+no_mp4 = None if pm.ffmpeg() else ("ffmpeg is not installed (or SANDSPH_FFMPEG=none): the MP4 "
+                                   "checks did not run (apt-get install ffmpeg, or scripts/install-deps)")
+if no_mp4:
+    print("movie: SKIP: " + no_mp4)
 else:
     mp4 = os.path.join(out, "movie.mp4")
     r = movie("--out", mp4, "--fields", "markers,eps_p", "--keep-frames", frames, "--dpi", "60")
@@ -62,21 +65,25 @@ else:
     sizes = pm.frame_sizes(sorted(glob.glob(os.path.join(frames, "frame_*.png"))))
     rep.check(len(sizes) == 1, "every PNG frame the same size: %s" % sorted(sizes))
     pr = pm.probe(mp4)
-    rep.check(pr is None or pr[0] == len(snaps), "ffprobe counts %s frames in the MP4"
-              % (pr[0] if pr else "(no ffprobe)"))
+    rep.check(pr is not None and pr[0] == len(snaps), "ffprobe counts %s frames in the MP4"
+              % (pr[0] if pr else "(no ffprobe, or unreadable output: fails, it ships with ffmpeg)"))
     r = movie("--out", os.path.join(out, "default-check.mp4"), "--every", "2", "--dpi", "40")
     rep.check(r.returncode == 0 and "(%d frames)" % len(snaps[::2]) in r.stdout,
               "--every 2 uses every second snapshot: %s" % r.stdout.strip())
 
 gif = os.path.join(out, "movie.gif")
 r = movie("--out", gif, "--fields", "markers,eps_p,vy", "--dpi", "40", "--to", "0.0025")
-head = b""
+head, n_gif = b"", 0
 if os.path.exists(gif):
     with open(gif, "rb") as fh:
         head = fh.read(6)
+    from PIL import Image  # Pillow: what writes the GIF (python3-matplotlib depends on it)
+    with Image.open(gif) as im:
+        n_gif = getattr(im, "n_frames", 1)
 n_to = sum(1 for s in pm.sr.list_snapshots(run) if s.shortening <= 0.0025 + 1e-9)
-rep.check(r.returncode == 0 and head in (b"GIF89a", b"GIF87a") and "(%d frames)" % n_to in r.stdout,
-          "GIF written without ffmpeg's help, --to 2.5 mm: %s" % r.stdout.strip())
+rep.check(r.returncode == 0 and head in (b"GIF89a", b"GIF87a") and "(%d frames)" % n_to in r.stdout
+          and n_gif == n_to, "GIF written without ffmpeg's help, --to 2.5 mm: %s; Pillow reads %d "
+          "frames (want %d)" % (r.stdout.strip(), n_gif, n_to))
 r = movie("--out", os.path.join(out, "x.mp4"), "--fields", "markers,nonsense")
 rep.check(r.returncode == 2 and "unknown field" in r.stderr, "an unknown field: exit 2, %r" % r.stderr.strip())
 r = subprocess.run([sys.executable, tool, run, "--out", os.path.join(out, "x.mp4")],
@@ -87,4 +94,7 @@ r = movie("--out", os.path.join(out, "x.avi"))
 rep.check(r.returncode == 2 and ".mp4 or .gif" in r.stderr, "a .avi: exit 2, %r" % r.stderr.strip())
 if rep.failed == 0:
     shutil.rmtree(out, ignore_errors=True)
+if no_mp4 and rep.failed == 0:  # what could run passed; the MP4 part was not tested
+    print("%d passed, %d failed; SKIP: %s" % (rep.passed, rep.failed, no_mp4))
+    sys.exit(77)
 rep.finish()

@@ -26,12 +26,19 @@ test('output-plot', python3,
   depends: roundtrip_exe,
   env: test_env, is_parallel: false, suite: 'output', timeout: 180)
 
-# tools/make_movie.py on a small real run (5 snapshots): MP4 (skipped with
-# a message without ffmpeg) and GIF.
+# tools/make_movie.py on a small real run (5 snapshots): MP4 and GIF.
+# Without ffmpeg the GIF checks still run, then exit 77 (SKIP) with why.
 test('output-movie', python3,
   args: [files('check_movie.py'), sandsph_exe, meson.project_source_root() / 'config', tools_dir,
          meson.current_build_dir() / 'movie'],
   env: test_env, is_parallel: false, suite: 'output', timeout: 180)
+
+# [output] compress (gzip level, same bits, smaller files) and [checkpoint]
+# keep rotation and every_wall cadence, each on the flat elastic layer.
+foreach t : [['compress', 'check_compress.py'], ['checkpoint-options', 'check_checkpoint_options.py']]
+  test('output-' + t[0], python3, args: [files(t[1]), sandsph_exe],
+       env: test_env, is_parallel: false, suite: 'output', timeout: 120)
+endforeach
 
 # tools/paraview_state.py under pvpython and Xvfb (skipped without them).
 test('output-paraview', python3,

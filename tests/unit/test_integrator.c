@@ -2,8 +2,8 @@
  * Drucker-Prager's update8): the same particles advanced by the AVX-512
  * path and by the scalar loop must agree bit for bit, with lanes that are
  * walls, lanes pushed inside a box wall (wall_contact), elastic, cone and
- * apex returns and density clamping among them. Skipped (passes) without
- * AVX-512. */
+ * apex returns and density clamping among them. Without AVX-512 (CPU or
+ * SANDSPH_NO_SIMD) there is nothing to compare: exit 77, meson's SKIP. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -65,8 +65,9 @@ static void setup(struct sph_sim *s) {
 
 int main(void) {
   if (!sph_simd_available()) {
-    printf("test_integrator: no AVX-512 on this CPU (or SANDSPH_NO_SIMD): nothing to compare\n");
-    return 0;
+    printf("test_integrator: SKIP: no AVX-512 on this CPU (or SANDSPH_NO_SIMD set): the vector "
+           "path cannot run, nothing to compare\n");
+    return 77; /* meson's SKIP: a pass here would claim a comparison never made */
   }
   static struct sph_sim a, b;
   setup(&a);

@@ -1,7 +1,10 @@
 /* Unit test of the smoothing kernels (include/sandsph/kernel.h):
  * partition of unity, zero gradient sum, linear reproduction of the
  * gradient on a square lattice and a jittered one (2D, h = 1.3 dx),
- * normalisation by quadrature, kernel_f against a finite difference. */
+ * normalisation by quadrature, kernel_f against a finite difference, and
+ * the AVX-512 kernel_f8/w8 against kernel_f/w bit for bit (without AVX-512
+ * on the CPU, or with SANDSPH_NO_SIMD, the rest runs and the exit is 77,
+ * meson's SKIP, unless a check failed). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -10,6 +13,7 @@
 #include "sandsph/kernel/kernel.h"
 
 static int failures = 0;
+static int skipped = 0; /* checks that could not run here (no AVX-512) */
 
 static void check(int ok, const char *what, double value, double tol) {
   printf("  [%s] %-60s %.3e (tol %.1e)\n", ok ? "ok" : "FAIL", what, value,
@@ -225,14 +229,21 @@ int main(void) {
       const long bad = f8_mismatches(&k, 0), badw = f8_mismatches(&k, 1);
       check(bad == 0, "kernel_f8 == kernel_f bit for bit (32000 r; mismatches)", (double)bad, 0.0);
       check(badw == 0, "kernel_w8 == kernel_w bit for bit (32000 r; mismatches)", (double)badw, 0.0);
-    } else {
-      printf("  [--] kernel_f8: no AVX-512 on this CPU (or SANDSPH_NO_SIMD), not checked\n");
-    }
+    } else
 #endif
+    { /* not built with AVX-512, no AVX-512 on this CPU, or SANDSPH_NO_SIMD */
+      printf("  [SKIP] kernel_f8/w8: no AVX-512 (build, CPU or SANDSPH_NO_SIMD), not checked\n");
+      skipped++;
+    }
   }
   if (failures) {
     printf("test_kernel: %d check(s) FAILED\n", failures);
     return 1;
+  }
+  if (skipped) { /* the rest passed, but the 8-lane kernels were never compared */
+    printf("test_kernel: SKIP: the kernel_f8/w8 comparison did not run (no AVX-512 or "
+           "SANDSPH_NO_SIMD); the other checks passed\n");
+    return 77;
   }
   printf("test_kernel: all checks passed\n");
   return 0;

@@ -3,7 +3,9 @@
  * repulsion distance, viscosity on and off per pair, Bonet-Lok), the
  * rates and the wall extrapolation must be bit-identical whether they run
  * the AVX-512 groups, the scalar neighbour lists or the cell walk, for
- * each kernel. Without AVX-512 the list and walk paths are compared. The
+ * each kernel. Without AVX-512 (CPU or SANDSPH_NO_SIMD) the list and walk
+ * paths are still compared, then the test exits 77 (meson's SKIP) unless a
+ * check failed: the AVX-512 groups were not checked. The
  * soil-soil contact penalty (soil pairs closer than 0.3 spacing) is on,
  * and its term is checked against its formula. */
 #include <math.h>
@@ -100,7 +102,7 @@ static void run(struct sph_sim *s, int lists, int simd, double *out) {
 }
 
 int main(void) {
-  int failures = 0;
+  int failures = 0, skipped = 0;
   static double ref[20000 * 14], got[20000 * 14];
   const int kernels[2] = {sph_kernel_wendland_c2, sph_kernel_cubic_spline};
   const char *names[2] = {"Wendland C2", "cubic spline"};
@@ -163,7 +165,9 @@ int main(void) {
         {1, 0, "scalar neighbour lists"}, {1, 1, "AVX-512 groups over the lists"}};
     for (int k = 0; k < 2; k++) {
       if (c[k].simd && !sph_simd_available()) {
-        printf("  [--] %s: %s: no AVX-512 on this CPU, not checked\n", names[t], c[k].what);
+        printf("  [SKIP] %s: %s: no AVX-512 on this CPU (or SANDSPH_NO_SIMD set), not checked\n",
+               names[t], c[k].what);
+        skipped++;
         continue;
       }
       setup(&s, kernels[t]);
@@ -178,6 +182,15 @@ int main(void) {
     grid_free(&s.grid);
     particles_free(&s.p);
   }
-  printf(failures ? "test_rates: %d check(s) FAILED\n" : "test_rates: all checks passed\n", failures);
-  return failures != 0;
+  if (failures) {
+    printf("test_rates: %d check(s) FAILED\n", failures);
+    return 1;
+  }
+  if (skipped) { /* the rest passed, but the vector path was never compared */
+    printf("test_rates: SKIP: %d AVX-512 comparison(s) not run (no AVX-512 or SANDSPH_NO_SIMD); "
+           "the other checks passed\n", skipped);
+    return 77;
+  }
+  printf("test_rates: all checks passed\n");
+  return 0;
 }

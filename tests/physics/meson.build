@@ -5,6 +5,8 @@ foreach t : [
     ['heap', 'check_heap.py', []],
     ['stable-wedge', 'check_stable_wedge.py', []],
     ['tilting-table', 'check_tilting_table.py', []],
+    ['tilting-table-cohesion', 'check_tilting_table_cohesion.py', []],
+    ['dilatancy', 'check_dilatancy.py', []],
     ['coulomb-base', 'check_coulomb_base.py', []],
     ['quasi-static', 'check_quasi_static.py', []],
     ['quasi-static-auto', 'check_quasi_static_auto.py', []],

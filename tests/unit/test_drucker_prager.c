@@ -78,21 +78,144 @@ static void check_plastic_norm(const struct dp_params *p, const double trial[6],
            fabs(dep_norm - ref) / ref, 1e-10);
 }
 
+/* The matches in the literature's invariant form sqrt(J2) + a I1 = kl
+ * (e.g. Chen & Mizuno 1990; I1 = tr sigma, tension positive). With
+ * ||s|| = sqrt(2 J2) and p = I1/3 this is the code's F divided by sqrt 2:
+ * alpha = 3 sqrt(2) a, k = sqrt(2) kl. */
+struct dp_ref { double alpha_phi, alpha_psi, k; };
+
+static void lit_to_p_form(double a_phi, double a_psi, double kl,
+                          struct dp_ref *r) {
+  r->alpha_phi = 3.0 * sqrt(2.0) * a_phi;
+  r->alpha_psi = 3.0 * sqrt(2.0) * a_psi;
+  r->k = sqrt(2.0) * kl;
+}
+
+/* plane strain, associated flow: a = tan/sqrt(9 + 12 tan^2),
+ * kl = 3c/sqrt(9 + 12 tan^2) */
+static void ref_plane_strain(double phi, double psi, double c,
+                             struct dp_ref *r) {
+  const double tf = tan(phi * deg), tp = tan(psi * deg);
+  lit_to_p_form(tf / sqrt(9.0 + 12.0 * tf * tf),
+                tp / sqrt(9.0 + 12.0 * tp * tp),
+                3.0 * c / sqrt(9.0 + 12.0 * tf * tf), r);
+}
+
+/* outer cone, through the MC compression meridian:
+ * a = 2 sin/(sqrt 3 (3 - sin)), kl = 6 c cos/(sqrt 3 (3 - sin)) */
+static void ref_compression_cone(double phi, double psi, double c,
+                                 struct dp_ref *r) {
+  const double sf = sin(phi * deg), sp = sin(psi * deg);
+  lit_to_p_form(2.0 * sf / (sqrt(3.0) * (3.0 - sf)),
+                2.0 * sp / (sqrt(3.0) * (3.0 - sp)),
+                6.0 * c * cos(phi * deg) / (sqrt(3.0) * (3.0 - sf)), r);
+}
+
+/* One stress state of plane-strain plastic flow of potential slope apsi
+ * (d_zz^p = 0: s_zz = -apsi ||s||/3) whose in-plane Mohr circle (mean m,
+ * radius R) is rotated by th in xy. */
+static void flow_state(double apsi, double m, double R, double th,
+                       double sig[6]) {
+  const double S = sqrt(1.0 - apsi * apsi / 6.0);
+  const double ns = sqrt(2.0) * R / S, szz = -apsi * ns / 3.0;
+  sig[0] = m + R * cos(2.0 * th);
+  sig[1] = m - R * cos(2.0 * th);
+  sig[2] = m + 1.5 * szz; /* sigma_zz = p + s_zz, p = m + s_zz/2 */
+  sig[3] = R * sin(2.0 * th);
+  sig[4] = sig[5] = 0.0;
+}
+
+/* plane_strain_flow, from what it must deliver rather than from its
+ * formulas: alpha_psi gives the in-plane dilatancy sin(psi) =
+ * alpha_psi / sqrt(2 (1 - alpha_psi^2/6)) (volumetric over principal
+ * difference of n + alpha_psi/3 I with d_zz = 0), and F = 0 must hold on
+ * two flow states whose circles touch the MC line R = c cos(phi) - m
+ * sin(phi): two linear equations for alpha_phi and k. */
+static void ref_plane_strain_flow(double phi, double psi, double c,
+                                  struct dp_ref *r) {
+  const double sp = sin(psi * deg), sf = sin(phi * deg), cf = cos(phi * deg);
+  r->alpha_psi = sqrt(2.0) * sp / sqrt(1.0 + sp * sp / 3.0);
+  const double m[2] = {-1000.0, -6000.0};
+  double ns[2], pm[2];
+  for (int i = 0; i < 2; i++) {
+    double sig[6], s[6];
+    flow_state(r->alpha_psi, m[i], c * cf - m[i] * sf, 0.3 + i, sig);
+    deviator(sig, s);
+    ns[i] = tnorm(s);
+    pm[i] = tr3(sig) / 3.0;
+  }
+  r->alpha_phi = (ns[0] - ns[1]) / (pm[1] - pm[0]);
+  r->k = ns[0] + r->alpha_phi * pm[0];
+}
+
+static double rel_err(double got, double want) {
+  return want == 0.0 ? fabs(got) : fabs(got / want - 1.0);
+}
+
+/* alpha_phi, alpha_psi and k of every match against the closed forms above
+ * (1e-12); a cohesion term off by any factor fails here. */
 static void test_params(void) {
-  printf("params: plane-strain and compression-cone match\n");
+  printf("params: the three matches against their closed forms\n");
   struct dp_params p;
   dp_params_from_mohr_coulomb(&p, E, NU, 30.0, 30.0, 50.0, sph_dp_plane_strain);
   const double K = E / (3.0 * (1.0 - 2.0 * NU)), G = E / (2.0 * (1.0 + NU));
   CHECK_LE("K = E/(3(1-2nu)) rel. error", fabs(p.K - K) / K, 1e-15);
   CHECK_LE("G = E/(2(1+nu)) rel. error", fabs(p.G - G) / G, 1e-15);
-  printf("  plane strain phi = 30: alpha_phi = %.6f (physics.md: 0.679), "
-         "k/c = %.6f\n", p.alpha_phi, p.k / 50.0);
-  CHECK_LE("plane strain alpha_phi(30 deg) - 0.679", fabs(p.alpha_phi - 0.679),
-           5e-4);
-  /* the same in the sin form: sqrt(6) sin / sqrt(3 + sin^2) */
-  const double s = sin(30.0 * deg);
-  CHECK_LE("alpha_phi vs sqrt(6) sin/sqrt(3+sin^2)",
-           fabs(p.alpha_phi - sqrt(6.0) * s / sqrt(3.0 + s * s)), 1e-15);
+  CHECK_LE("plane strain alpha_phi(30 deg) - 0.679 (physics.md)",
+           fabs(p.alpha_phi - 0.679), 5e-4);
+  dp_params_from_mohr_coulomb(&p, E, NU, 32.0, 0.0, 10.0, sph_dp_plane_strain);
+  CHECK_LE("Table 1, phi 32, c 10: |alpha_phi - 0.717| (theory.md)",
+           fabs(p.alpha_phi - 0.717), 5e-4);
+  CHECK_LE("Table 1, phi 32, c 10: |k - 11.47 Pa| (theory.md)",
+           fabs(p.k - 11.47), 5e-3);
+  static const char *names[3] = {"plane_strain", "compression_cone",
+                                 "plane_strain_flow"};
+  static const int matches[3] = {sph_dp_plane_strain, sph_dp_compression_cone,
+                                 sph_dp_plane_strain_flow};
+  const double phis[4] = {20.0, 30.0, 32.0, 45.0};
+  const double cs[3] = {0.0, 10.0, 100.0};
+  for (int im = 0; im < 3; im++) {
+    double worst[3] = {0.0, 0.0, 0.0};
+    int n = 0;
+    for (int ifr = 0; ifr < 4; ifr++)
+      for (int ip = 0; ip < 3; ip++)
+        for (int ic = 0; ic < 3; ic++) {
+          const double phi = phis[ifr], c = cs[ic];
+          const double psi = ip == 0 ? 0.0 : ip == 1 ? 11.0 : phi;
+          struct dp_ref r;
+          if (im == 0) ref_plane_strain(phi, psi, c, &r);
+          else if (im == 1) ref_compression_cone(phi, psi, c, &r);
+          else ref_plane_strain_flow(phi, psi, c, &r);
+          if (c == 0.0) r.k = 0.0;
+          dp_params_from_mohr_coulomb(&p, E, NU, phi, psi, c, matches[im]);
+          const double e[3] = {rel_err(p.alpha_phi, r.alpha_phi),
+                               rel_err(p.alpha_psi, r.alpha_psi),
+                               rel_err(p.k, r.k)};
+          for (int q = 0; q < 3; q++) {
+            if (!(e[q] <= 1e-12))
+              printf("  %s phi %.0f psi %.0f c %.0f: alpha_phi %.15g (ref "
+                     "%.15g), alpha_psi %.15g (%.15g), k %.15g (%.15g)\n",
+                     names[im], phi, psi, c, p.alpha_phi, r.alpha_phi,
+                     p.alpha_psi, r.alpha_psi, p.k, r.k);
+            worst[q] = fmax(worst[q], e[q] == e[q] ? e[q] : INFINITY);
+          }
+          n++;
+        }
+    printf("  %s, %d sets (phi 20-45, psi 0/11/phi, c 0/10/100 Pa):\n",
+           names[im], n);
+    CHECK_LE("    max rel. error alpha_phi", worst[0], 1e-12);
+    CHECK_LE("    max rel. error alpha_psi", worst[1], 1e-12);
+    CHECK_LE("    max rel. error k (cohesion term)", worst[2], 1e-12);
+  }
+  /* plane_strain_flow at psi = phi is plane_strain (docs/theory.md) */
+  struct dp_params f;
+  dp_params_from_mohr_coulomb(&p, E, NU, 32.0, 32.0, 10.0, sph_dp_plane_strain);
+  dp_params_from_mohr_coulomb(&f, E, NU, 32.0, 32.0, 10.0,
+                              sph_dp_plane_strain_flow);
+  CHECK_LE("plane_strain_flow(psi = phi) = plane_strain: max rel. diff",
+           fmax(rel_err(f.alpha_phi, p.alpha_phi),
+                fmax(rel_err(f.alpha_psi, p.alpha_psi), rel_err(f.k, p.k))),
+           1e-12);
 }
 
 /* (a) elastic increments inside the cone reproduce Hooke */
@@ -217,6 +340,10 @@ static void test_apex(void) {
         for (int i = 0; i < 3; i++) exact = exact && sig[i] == pa;
         for (int i = 3; i < 6; i++) exact = exact && sig[i] == 0.0;
         check(exact, "sig == p_apex I exactly (1 = yes)", exact, 1);
+        /* plane strain match: the apex is MC's, p = c cot(phi) */
+        CHECK_LE("|p_apex - c cot(phi)| / (c cot(phi) + 1e-3 Pa)",
+                 fabs(pa - cs[ic] / tan(30.0 * deg)) /
+                     (cs[ic] / tan(30.0 * deg) + 1e-3), 1e-12);
         const double f = dp_yield(&p, sig);
         CHECK_LE("F(sig) / (k + 1 Pa)", f / (p.k + 1.0), 1e-10);
         check_plastic_norm(&p, trial, sig, dep);
@@ -252,18 +379,30 @@ static int biaxial_step(const struct dp_params *p, double sig[6], double dyy,
   return 1;
 }
 
-/* (d) plane-strain biaxial compression to steady flow */
+/* (d) plane-strain biaxial compression to steady flow. In steady flow the
+ * stress is constant, so the whole increment is plastic: with the exact
+ * match the in-plane circle touches MC, sig1 = sig3 N + 2c sqrt(N), and the
+ * strain increments give the in-plane dilatancy (dxx + dyy)/(dxx - dyy) =
+ * sin(psi) (docs/theory.md). plane_strain is exact for psi = phi,
+ * plane_strain_flow for every psi; plane_strain with psi = 0 has s_zz = 0
+ * and sig1 from the literature alpha, k: (sig3 (1 + a) + sqrt 2 k)/(1 - a),
+ * a = alpha_phi/sqrt 2. Tolerance 1e-9: the steady state is reached exactly
+ * (round-off only); a cohesion term 1.15x off moves sig1 by 0.9 %. */
 static void test_biaxial(void) {
   printf("(d) plane-strain biaxial compression, confinement 1 kPa, phi = 30\n");
   const double s3 = 1000.0, phi = 30.0;
   const double sf = sin(phi * deg), Nphi = (1.0 + sf) / (1.0 - sf);
   const double cs[2] = {0.0, 50.0};
-  const double psis[2] = {30.0, 0.0};
-  for (int ip = 0; ip < 2; ip++)
+  struct { int match; double psi; const char *name; } cases[4] = {
+      {sph_dp_plane_strain, 30.0, "plane_strain"},
+      {sph_dp_plane_strain, 0.0, "plane_strain"},
+      {sph_dp_plane_strain_flow, 0.0, "plane_strain_flow"},
+      {sph_dp_plane_strain_flow, 11.0, "plane_strain_flow"}};
+  for (int ip = 0; ip < 4; ip++)
     for (int ic = 0; ic < 2; ic++) {
+      const double psi = cases[ip].psi, c = cs[ic];
       struct dp_params p;
-      dp_params_from_mohr_coulomb(&p, E, NU, phi, psis[ip], cs[ic],
-                                  sph_dp_plane_strain);
+      dp_params_from_mohr_coulomb(&p, E, NU, phi, psi, c, cases[ip].match);
       double sig[6] = {-s3, -s3, -s3, 0.0, 0.0, 0.0};
       double dxx = 0.0, syy_prev = 0.0;
       const int nsteps = 2000;
@@ -282,30 +421,25 @@ static void test_biaxial(void) {
         continue;
       }
       const double s1 = -sig[1];
-      const double s1_mc = s3 * Nphi + 2.0 * cs[ic] * sqrt(Nphi);
-      const double drift = fabs(sig[1] - syy_prev) / s1;
-      printf(" psi = %2.0f, c = %2.0f: |sig_yy| = %.4f Pa, sig_zz = %.4f Pa, "
-             "MC: sig3 N + 2c sqrt(N) = %.4f Pa, ratio %.6f, "
-             "drift over last 1e-3 strain %.2e, dexx/deyy %.4f\n",
-             psis[ip], cs[ic], s1, sig[2], s1_mc, s1 / s1_mc, drift, dxx / dyy);
-      if (psis[ip] > 0.0) {
-        CHECK_LE("| |sig_yy| / (sig3 N + 2c sqrt N) - 1 |",
-                 fabs(s1 / s1_mc - 1.0), 0.01);
-        CHECK_LE("steady: |change of sig_yy| / |sig_yy| over last 100 steps",
-                 drift, 1e-6);
-      } else {
-        /* Not asserted: with psi = 0 the flow has d_zz^p != 0 while
-         * the match assumes d_zz^p = 0; the steady state is then
-         * ||s|| = sqrt(2) tau (sig_zz = p), so tau = (k - alpha m)/sqrt 2 with
-         * m the in-plane mean: an effective sin(phi) = alpha/sqrt 2. */
-        const double a = p.alpha_phi, st = a / sqrt(2.0);
-        const double s1_dp = (s3 * (1.0 + st) + 2.0 * p.k / sqrt(2.0)) /
-                             (1.0 - st);
-        printf("  psi = 0 (report only): DP plane-strain steady state predicts "
-               "%.4f Pa (phi_eff = %.3f deg)\n", s1_dp, asin(st) / deg);
-        check(isfinite(s1) && s1 > 0.0, "psi = 0: |sig_yy| finite, > 0 (Pa)",
-              s1, 0.0);
+      double s1_ref = s3 * Nphi + 2.0 * c * sqrt(Nphi);
+      const char *what = "MC: sig3 N + 2c sqrt N";
+      if (cases[ip].match == sph_dp_plane_strain && psi != phi) {
+        struct dp_ref r;
+        ref_plane_strain(phi, psi, c, &r);
+        const double a = r.alpha_phi / sqrt(2.0);
+        s1_ref = (s3 * (1.0 + a) + sqrt(2.0) * r.k) / (1.0 - a);
+        what = "DP, s_zz = 0: (sig3(1+a) + sqrt2 k)/(1-a)";
       }
+      const double drift = fabs(sig[1] - syy_prev) / s1;
+      const double dil = (dxx + dyy) / (dxx - dyy);
+      printf(" %s, psi = %2.0f, c = %2.0f: |sig_yy| = %.6f Pa, %s = %.6f Pa; "
+             "(dxx + dyy)/(dxx - dyy) = %.9f, sin(psi) = %.9f\n",
+             cases[ip].name, psi, c, s1, what, s1_ref, dil, sin(psi * deg));
+      CHECK_LE("| |sig_yy| / prediction - 1 |", fabs(s1 / s1_ref - 1.0), 1e-9);
+      CHECK_LE("steady: |change of sig_yy| / |sig_yy| over last 100 steps",
+               drift, 1e-12);
+      CHECK_LE("in-plane dilatancy: |(dxx+dyy)/(dxx-dyy) - sin(psi)|",
+               fabs(dil - sin(psi * deg)), 1e-9);
     }
 }
 

@@ -1,5 +1,5 @@
-/* HDF5 snapshots, written collectively by every rank with MPI-IO, and the
- * run directory (config.ini, series.csv) that output_open prepares.
+/* HDF5 snapshots, written collectively by every rank with MPI-IO (the run
+ * directory they go into: rundir.c; continuing it on a restart: resume.c).
  *
  * Each rank packs its owned particles (owned and ghost particles may be
  * interleaved in the arrays) into one contiguous buffer, reused from call to
@@ -19,6 +19,7 @@
 
 #include "sandsph/core/error.h"
 #include "sandsph/io/h5.h"
+#include "output_internal.h"
 #include "sandsph/io/output.h"
 #include "version.h"
 
@@ -27,23 +28,6 @@
 #endif
 
 #define SNAPSHOT_FORMAT "sandsph-snapshot-1"
-
-struct sph_output {
-  MPI_Comm comm;
-  int rank, nranks;
-  char *dir;
-  char *config;       /* resolved INI text, identical on every rank */
-  FILE *series;       /* rank 0 only */
-  struct sph_output_entry *snaps;
-  int nsnap, snap_cap;
-  size_t *idx;        /* indices of the owned particles */
-  size_t idx_cap;
-  void *buf;          /* packed values of one dataset */
-  int compress;       /* gzip level, 0 = none */
-  char *provenance;   /* command line, host, start time, ranks x threads */
-  size_t buf_bytes;
-  long series_rows;   /* rows of series.csv (every rank counts) */
-};
 
 /* ---- the datasets -------------------------------------------------------- */
 
@@ -78,47 +62,6 @@ const struct sph_output_field sph_output_fields[F_COUNT] = {
 };
 const int sph_output_nfields = F_COUNT;
 
-void output_stress_derived(const double s[6], double *pressure,
-                           double *von_mises, double sigma1[3]) {
-  double p = (s[S_XX] + s[S_YY] + s[S_ZZ]) / 3.0;
-  double dx = s[S_XX] - p, dy = s[S_YY] - p, dz = s[S_ZZ] - p;
-  double j2 = 0.5 * (dx * dx + dy * dy + dz * dz) + s[S_XY] * s[S_XY] +
-              s[S_YZ] * s[S_YZ] + s[S_XZ] * s[S_XZ];
-  *pressure = p;
-  *von_mises = sqrt(3.0 * j2);
-  /* In-plane eigenvector of the most negative eigenvalue c - r of
-   * [[sxx, sxy], [sxy, syy]] (c = (sxx+syy)/2, a = (sxx-syy)/2, b = sxy,
-   * r = hypot(a, b)): orthogonal to the larger row of S - (c - r) I, which
-   * is [a + r, b] when a >= 0 and [b, r - a] otherwise (no cancellation;
-   * axis-aligned stresses give exact axis vectors). */
-  double a = 0.5 * (s[S_XX] - s[S_YY]), b = s[S_XY], r = hypot(a, b);
-  double ex, ey;
-  if (a >= 0.0) {
-    ex = -b;
-    ey = a + r;
-  } else {
-    ex = r - a;
-    ey = -b;
-  }
-  double norm = hypot(ex, ey);
-  if (!(norm > 0.0)) { /* isotropic in-plane stress: any direction */
-    ex = 0.0;
-    ey = 1.0;
-  } else {
-    ex /= norm;
-    ey /= norm;
-  }
-  if (ey < 0.0 || (ey == 0.0 && ex < 0.0)) {
-    ex = -ex;
-    ey = -ey;
-  }
-  ex += 0.0; /* no negative zero */
-  ey += 0.0;
-  sigma1[0] = ex;
-  sigma1[1] = ey;
-  sigma1[2] = 0.0;
-}
-
 /* ---- small helpers ------------------------------------------------------- */
 
 static hid_t hchk(hid_t r, const char *what, const char *file) {
@@ -147,144 +90,6 @@ static void attr_i32(hid_t loc, const char *name, int32_t v, const char *file) {
 static void attr_string(hid_t loc, const char *name, const char *s, const char *file) {
   if (h5_attr_string_write(loc, name, s))
     sph_error("HDF5: writing attribute %s failed for %s", name, file);
-}
-
-static char *join(const char *dir, const char *name) {
-  size_t n = strlen(dir) + strlen(name) + 2;
-  char *s = sph_malloc(n);
-  snprintf(s, n, "%s/%s", dir, name);
-  return s;
-}
-
-/* Rank 0's part of output_open. Returns 0 or an errno value after printing
- * the reason. */
-static int open_root(const char *dir, const struct sph_config *cfg,
-                     char **text, FILE **series, int resume) {
-  *text = NULL;
-  *series = NULL;
-  if (h5_mkdir_p(dir) != 0) {
-    int e = errno;
-    fprintf(stderr, "[0] error: cannot create output directory %s: %s\n", dir,
-            strerror(e));
-    return e ? e : EIO;
-  }
-
-  /* the resolved config, kept as text for the snapshot attribute */
-  size_t len = 0;
-  char *buf = NULL;
-  FILE *ms = open_memstream(&buf, &len);
-  if (!ms) {
-    int e = errno;
-    fprintf(stderr, "[0] error: open_memstream: %s\n", strerror(e));
-    return e ? e : ENOMEM;
-  }
-  int bad = cfg ? config_write_resolved(cfg, ms) != 0 : 0;
-  if (fclose(ms) != 0 || bad || !buf) {
-    fprintf(stderr, "[0] error: cannot format the resolved configuration\n");
-    free(buf);
-    return EIO;
-  }
-  *text = buf;
-
-  char *path = join(dir, "config.ini");
-  FILE *f = fopen(path, "w");
-  int e = 0;
-  if (!f) {
-    e = errno;
-  } else {
-    if (fwrite(buf, 1, len, f) != len) e = errno ? errno : EIO;
-    if (fclose(f) != 0 && !e) e = errno ? errno : EIO;
-  }
-  if (e) {
-    fprintf(stderr, "[0] error: cannot write %s: %s\n", path, strerror(e));
-    free(path);
-    return e;
-  }
-  free(path);
-
-  path = join(dir, "series.csv");
-  f = fopen(path, resume ? "a" : "w");
-  if (!f) {
-    e = errno;
-  } else if ((!resume && fprintf(f, "%s\n", sph_output_series_header) < 0) || fflush(f) != 0) {
-    e = errno ? errno : EIO;
-    fclose(f);
-    f = NULL;
-  }
-  if (e) {
-    fprintf(stderr, "[0] error: cannot write %s: %s\n", path, strerror(e));
-    free(path);
-    return e;
-  }
-  free(path);
-  *series = f;
-  return 0;
-}
-
-/* ---- interface ----------------------------------------------------------- */
-
-struct sph_output *output_open(const char *dir, const struct sph_config *cfg,
-                               MPI_Comm comm) {
-  return output_open_mode(dir, cfg, comm, 0);
-}
-
-struct sph_output *output_open_mode(const char *dir, const struct sph_config *cfg,
-                                    MPI_Comm comm, int resume) {
-  int rank, nranks;
-  MPI_Comm_rank(comm, &rank);
-  MPI_Comm_size(comm, &nranks);
-
-  char *text = NULL;
-  FILE *series = NULL;
-  int status = 0;
-  if (rank == 0) status = open_root(dir, cfg, &text, &series, resume);
-  MPI_Bcast(&status, 1, MPI_INT, 0, comm);
-  if (status != 0) {
-    if (series) fclose(series);
-    free(text);
-    return NULL;
-  }
-
-  long long len = rank == 0 ? (long long)strlen(text) : 0;
-  MPI_Bcast(&len, 1, MPI_LONG_LONG, 0, comm);
-  if (len >= INT_MAX) sph_error("resolved configuration too long (%lld bytes)", len);
-  if (rank != 0) text = sph_malloc((size_t)len + 1);
-  MPI_Bcast(text, (int)len + 1, MPI_CHAR, 0, comm);
-
-  struct sph_output *o = sph_calloc(1, sizeof *o);
-  o->comm = comm;
-  o->rank = rank;
-  o->nranks = nranks;
-  o->dir = sph_malloc(strlen(dir) + 1);
-  strcpy(o->dir, dir);
-  o->config = text;
-  o->series = series;
-  o->compress = cfg ? cfg->compress : 0;
-  return o;
-}
-
-FILE *output_series_stream(struct sph_output *o) {
-  return o && o->rank == 0 ? o->series : NULL;
-}
-
-int output_snapshot_count(const struct sph_output *o) { return o->nsnap; }
-
-long output_series_rows(const struct sph_output *o) { return o ? o->series_rows : 0; }
-
-void output_series_counted(struct sph_output *o) { o->series_rows++; }
-
-long output_last_snapshot_step(const struct sph_output *o) {
-  return o && o->nsnap > 0 ? o->snaps[o->nsnap - 1].step : -1;
-}
-
-const char *output_dir(const struct sph_output *o) { return o->dir; }
-
-const char *output_config_text(const struct sph_output *o) { return o->config; }
-
-void output_set_provenance(struct sph_output *o, const char *text) {
-  free(o->provenance);
-  o->provenance = sph_malloc(strlen(text) + 1);
-  strcpy(o->provenance, text);
 }
 
 /* Packs field k of the owned particles into o->buf (row major [n][ncomp]). */
@@ -389,7 +194,7 @@ void output_snapshot(struct sph_output *o, const struct sph_particles *p,
   e.shortening = dv[1];
   e.step = (long)iv[0];
   e.n = ntot;
-  char *path = join(o->dir, e.file);
+  char *path = output_join(o->dir, e.file);
   size_t tl = strlen(path) + 5;
   char *tmp = sph_malloc(tl);
   snprintf(tmp, tl, "%s.tmp", path);
@@ -516,159 +321,3 @@ void output_snapshot(struct sph_output *o, const struct sph_particles *p,
   MPI_Barrier(o->comm);
 }
 
-void output_close(struct sph_output *o) {
-  if (!o) return;
-  if (o->series && fclose(o->series) != 0)
-    sph_error("cannot close %s/series.csv: %s", o->dir, strerror(errno));
-  free(o->snaps);
-  free(o->idx);
-  free(o->buf);
-  free(o->config);
-  free(o->provenance);
-  free(o->dir);
-  free(o);
-}
-
-/* ---- restart ------------------------------------------------------------- */
-
-/* Continues a run directory after a restart from a checkpoint taken at
- * `step` with `nsnap` snapshots written: later snapshots are removed, the
- * XDMF index is rebuilt from the kept ones, and the series keeps its rows
- * up to `step` (the continued run appends the rest). Collective. */
-/* Copies file `name` from directory `from` to `to` (0 or -1, errno set). */
-static int copy_file(const char *from, const char *to, const char *name) {
-  char *src = join(from, name), *dst = join(to, name);
-  FILE *in = fopen(src, "rb"), *out = in ? fopen(dst, "wb") : NULL;
-  int rc = in && out ? 0 : -1;
-  char buf[1 << 16];
-  size_t n;
-  while (rc == 0 && in && (n = fread(buf, 1, sizeof buf, in)) > 0)
-    if (fwrite(buf, 1, n, out) != n) rc = -1;
-  if (in && ferror(in)) rc = -1;
-  if (in) fclose(in);
-  if (out && fclose(out) != 0) rc = -1;
-  free(src);
-  free(dst);
-  return rc;
-}
-
-/* A scalar attribute of a snapshot: 0, or -1 if absent or unreadable. */
-static int attr_read(hid_t f, const char *name, hid_t mtype, void *v) {
-  if (H5Aexists(f, name) <= 0) return -1;
-  hid_t a = H5Aopen(f, name, H5P_DEFAULT);
-  const int rc = a >= 0 && H5Aread(a, mtype, v) >= 0 ? 0 : -1;
-  if (a >= 0) H5Aclose(a);
-  return rc;
-}
-
-int output_resume(struct sph_output *o, const char *from_dir, int nsnap, long step,
-                  long series_rows) {
-  int status = 0;
-  long kept_rows = 0;
-  struct stat sa, sb;
-  const int elsewhere = from_dir && (stat(from_dir, &sa) != 0 || stat(o->dir, &sb) != 0 ||
-                                     sa.st_dev != sb.st_dev || sa.st_ino != sb.st_ino);
-  if (o->rank == 0) {
-    /* a restart into another directory (a disk with space) starts it with
-     * the run so far: the snapshots up to the checkpoint and series.csv */
-    for (int k = 0; elsewhere && k < nsnap && !status; k++) {
-      char name[32];
-      snprintf(name, sizeof name, "snap_%05d.h5", k);
-      if (copy_file(from_dir, o->dir, name)) {
-        fprintf(stderr, "[0] error: restart: cannot copy %s/%s to %s: %s\n", from_dir, name,
-                o->dir, strerror(errno));
-        status = 1;
-      }
-    }
-    if (elsewhere && !status && copy_file(from_dir, o->dir, "series.csv")) {
-      fprintf(stderr, "[0] error: restart: cannot copy %s/series.csv to %s: %s\n", from_dir,
-              o->dir, strerror(errno));
-      status = 1;
-    }
-    for (int k = 0; k < nsnap && !status; k++) {
-      struct sph_output_entry e;
-      memset(&e, 0, sizeof e);
-      snprintf(e.file, sizeof e.file, "snap_%05d.h5", k);
-      char *path = join(o->dir, e.file);
-      hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
-      if (f < 0) {
-        fprintf(stderr, "[0] error: restart: snapshot %s is missing\n", path);
-        status = 1;
-      } else {
-        double t = 0, sh = 0;
-        long long step = 0, n = 0;
-        const char *bad = attr_read(f, "time", H5T_NATIVE_DOUBLE, &t)         ? "time"
-                          : attr_read(f, "shortening", H5T_NATIVE_DOUBLE, &sh) ? "shortening"
-                          : attr_read(f, "step", H5T_NATIVE_LLONG, &step)      ? "step"
-                          : attr_read(f, "n_particles", H5T_NATIVE_LLONG, &n)  ? "n_particles"
-                                                                              : NULL;
-        H5Fclose(f);
-        if (bad) {
-          fprintf(stderr, "[0] error: restart: snapshot %s: attribute %s is missing or damaged\n",
-                  path, bad);
-          status = 1;
-          free(path);
-          break;
-        }
-        e.time = t, e.shortening = sh, e.step = (long)step, e.n = n;
-        if (o->nsnap == o->snap_cap) {
-          o->snap_cap = o->snap_cap ? 2 * o->snap_cap : 16;
-          o->snaps = sph_realloc(o->snaps, o->snap_cap * sizeof *o->snaps);
-        }
-        o->snaps[o->nsnap++] = e;
-      }
-      free(path);
-    }
-    for (int k = nsnap;; k++) { /* snapshots written after the checkpoint */
-      char name[32];
-      snprintf(name, sizeof name, "snap_%05d.h5", k);
-      char *path = join(o->dir, name);
-      int gone = unlink(path) != 0;
-      free(path);
-      if (gone) break;
-    }
-    if (!status) output_xdmf_write(o->dir, o->snaps, o->nsnap);
-    /* series.csv: keep the header and the rows up to the checkpoint step */
-    char *path = join(o->dir, "series.csv");
-    FILE *f = fopen(path, "r");
-    char *keep = NULL;
-    size_t kl = 0;
-    FILE *ms = open_memstream(&keep, &kl);
-    if (f && ms) {
-      char line[4096];
-      int first = 1;
-      long rows = 0;
-      while (fgets(line, sizeof line, f)) {
-        /* the rows written before the checkpoint; a checkpoint from before
-         * the count was kept: the rows of steps up to its step */
-        int keep_row = first || (series_rows >= 0 ? rows < series_rows : atol(line) <= step);
-        if (keep_row) fputs(line, ms);
-        if (keep_row && !first) kept_rows++;
-        if (!first) rows++;
-        first = 0;
-      }
-    }
-    if (f) fclose(f);
-    if (ms) fclose(ms);
-    if (o->series) fclose(o->series);
-    o->series = fopen(path, "w");
-    if (!o->series || (kl && fwrite(keep, 1, kl, o->series) != kl) || fflush(o->series)) {
-      fprintf(stderr, "[0] error: restart: cannot rewrite %s\n", path);
-      status = 1;
-    }
-    free(keep);
-    free(path);
-  }
-  MPI_Bcast(&status, 1, MPI_INT, 0, o->comm);
-  if (o->rank != 0) { /* only rank 0 writes the index; every rank knows it */
-    o->snap_cap = nsnap + 16;
-    o->snaps = sph_realloc(o->snaps, (size_t)o->snap_cap * sizeof *o->snaps);
-    memset(o->snaps, 0, (size_t)o->snap_cap * sizeof *o->snaps);
-    o->nsnap = nsnap;
-  }
-  if (!status && nsnap > 0)
-    MPI_Bcast(o->snaps, (int)(nsnap * sizeof *o->snaps), MPI_BYTE, 0, o->comm);
-  MPI_Bcast(&kept_rows, 1, MPI_LONG, 0, o->comm);
-  o->series_rows = kept_rows;
-  return status;
-}

@@ -56,4 +56,14 @@ void cfg_load_key_warning(struct load_state *st, int sec, int inst, const char *
 void cfg_load_key_error(struct load_state *st, int sec, int inst, const char *key,
                         const char *fmt, ...) __attribute__((format(printf, 5, 6)));
 
+/* Shared by access.c, messages.c, values.c and load.c */
+char *cfg_str_trim(char *s);
+int cfg_str_distance(const char *a, const char *b);
+const char *cfg_instance_name(const struct sph_config *cfg, int sec, int inst);
+int *cfg_instance_line(struct sph_config *cfg, int sec, int inst);
+int cfg_instance_find(const struct sph_config *cfg, int sec, const char *name);
+int cfg_header_line(const struct sph_config *cfg, int sec, int inst);
+int cfg_label_resolve(const struct sph_config *cfg, const char *label, int *sec, int *inst);
+int cfg_value_parse(const struct config_key *k, const char *text, void *base, int is_default, char *msg, size_t n);
+
 #endif

@@ -80,6 +80,17 @@ void sph_warning(const char *fmt, ...) {
   fflush(stderr);
 }
 
+void sph_report_error(const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  fflush(stdout);
+  fputs("sandsph: error: ", stderr);
+  vfprintf(stderr, fmt, ap);
+  fputc('\n', stderr);
+  va_end(ap);
+  fflush(stderr);
+}
+
 void *sph_malloc_at(const char *file, const char *func, int line, size_t n) {
   void *p = malloc(n ? n : 1);
   if (!p) sph_error_at(file, func, line, "out of memory allocating %zu bytes", n);

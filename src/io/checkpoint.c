@@ -135,7 +135,7 @@ int checkpoint_write(struct sph_sim *s, const char *run_dir, const char *config_
   snprintf(tmp, sizeof tmp, "%s.tmp", path);
   int status = 0;
   if (s->rank == 0 && h5_mkdir_p(dir)) {
-    fprintf(stderr, "[0] error: cannot create %s: %s\n", dir, strerror(errno));
+    sph_report_error("cannot create %s: %s", dir, strerror(errno));
     status = 1;
   }
   MPI_Bcast(&status, 1, MPI_INT, 0, s->comm);
@@ -236,8 +236,8 @@ int checkpoint_write(struct sph_sim *s, const char *run_dir, const char *config_
       if (dfd >= 0) { fsync(dfd); close(dfd); }
     }
     if (!all_ok) {
-      fprintf(stderr, "[0] error: writing checkpoint %s failed (%s); the previous checkpoints "
-                      "are kept\n", path, strerror(errno));
+      sph_report_error("writing checkpoint %s failed (%s); the previous checkpoints "
+                      "are kept", path, strerror(errno));
       unlink(tmp);
     } else {
       char **names;

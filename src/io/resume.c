@@ -56,13 +56,13 @@ int output_resume(struct sph_output *o, const char *from_dir, int nsnap, long st
       char name[32];
       snprintf(name, sizeof name, "snap_%05d.h5", k);
       if (copy_file(from_dir, o->dir, name)) {
-        fprintf(stderr, "[0] error: restart: cannot copy %s/%s to %s: %s\n", from_dir, name,
+        sph_report_error("restart: cannot copy %s/%s to %s: %s", from_dir, name,
                 o->dir, strerror(errno));
         status = 1;
       }
     }
     if (elsewhere && !status && copy_file(from_dir, o->dir, "series.csv")) {
-      fprintf(stderr, "[0] error: restart: cannot copy %s/series.csv to %s: %s\n", from_dir,
+      sph_report_error("restart: cannot copy %s/series.csv to %s: %s", from_dir,
               o->dir, strerror(errno));
       status = 1;
     }
@@ -73,7 +73,7 @@ int output_resume(struct sph_output *o, const char *from_dir, int nsnap, long st
       char *path = output_join(o->dir, e.file);
       hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
       if (f < 0) {
-        fprintf(stderr, "[0] error: restart: snapshot %s is missing\n", path);
+        sph_report_error("restart: snapshot %s is missing", path);
         status = 1;
       } else {
         double t = 0, sh = 0;
@@ -85,7 +85,7 @@ int output_resume(struct sph_output *o, const char *from_dir, int nsnap, long st
                                                                               : NULL;
         H5Fclose(f);
         if (bad) {
-          fprintf(stderr, "[0] error: restart: snapshot %s: attribute %s is missing or damaged\n",
+          sph_report_error("restart: snapshot %s: attribute %s is missing or damaged",
                   path, bad);
           status = 1;
           free(path);
@@ -134,7 +134,7 @@ int output_resume(struct sph_output *o, const char *from_dir, int nsnap, long st
     if (o->series) fclose(o->series);
     o->series = fopen(path, "w");
     if (!o->series || (kl && fwrite(keep, 1, kl, o->series) != kl) || fflush(o->series)) {
-      fprintf(stderr, "[0] error: restart: cannot rewrite %s\n", path);
+      sph_report_error("restart: cannot rewrite %s", path);
       status = 1;
     }
     free(keep);

@@ -26,7 +26,7 @@ static int open_root(const char *dir, const struct sph_config *cfg,
   *series = NULL;
   if (h5_mkdir_p(dir) != 0) {
     int e = errno;
-    fprintf(stderr, "[0] error: cannot create output directory %s: %s\n", dir,
+    sph_report_error("cannot create output directory %s: %s", dir,
             strerror(e));
     return e ? e : EIO;
   }
@@ -37,12 +37,12 @@ static int open_root(const char *dir, const struct sph_config *cfg,
   FILE *ms = open_memstream(&buf, &len);
   if (!ms) {
     int e = errno;
-    fprintf(stderr, "[0] error: open_memstream: %s\n", strerror(e));
+    sph_report_error("open_memstream: %s", strerror(e));
     return e ? e : ENOMEM;
   }
   int bad = cfg ? config_write_resolved(cfg, ms) != 0 : 0;
   if (fclose(ms) != 0 || bad || !buf) {
-    fprintf(stderr, "[0] error: cannot format the resolved configuration\n");
+    sph_report_error("cannot format the resolved configuration");
     free(buf);
     return EIO;
   }
@@ -58,7 +58,7 @@ static int open_root(const char *dir, const struct sph_config *cfg,
     if (fclose(f) != 0 && !e) e = errno ? errno : EIO;
   }
   if (e) {
-    fprintf(stderr, "[0] error: cannot write %s: %s\n", path, strerror(e));
+    sph_report_error("cannot write %s: %s", path, strerror(e));
     free(path);
     return e;
   }
@@ -74,7 +74,7 @@ static int open_root(const char *dir, const struct sph_config *cfg,
     f = NULL;
   }
   if (e) {
-    fprintf(stderr, "[0] error: cannot write %s: %s\n", path, strerror(e));
+    sph_report_error("cannot write %s: %s", path, strerror(e));
     free(path);
     return e;
   }

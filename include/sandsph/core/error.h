@@ -22,6 +22,11 @@ enum sph_exit {
 /* "sandsph: warning: ..." on stderr, rank 0 only, also when quiet: a
  * result the user must know of that does not stop the run. */
 void sph_warning(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+/* "sandsph: error: ..." on stderr from the calling rank, without stopping:
+ * the reason of a failure that the caller then returns, and that the ranks
+ * agree on before they stop together (sph_fail_all) or refuse an input.
+ * The one prefix of every error message. */
+void sph_report_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 
 _Noreturn void sph_error_at(const char *file, const char *func, int line,
                             const char *fmt, ...)

@@ -32,4 +32,5 @@ subdir('geostatic') # [geostatic] method: implicit layer, wedge start, config
 subdir('restart')   # checkpoints, restart, signals, blow-ups, disk full
 subdir('analysis')
 subdir('launch')   # concurrent MPI starts never race
+subdir('regression') # push stage on two layouts; two builds bit for bit
 subdir('reliability') # issue 12: faults, signals, bad input (suite reliability, not run by default)

@@ -4,11 +4,16 @@ both executables and compares every dataset of every snapshot and every
 column of series.csv, bit for bit. Used to prove that a restructuring or
 an optimisation that should not change results does not.
 
-    compare_builds.py REF_EXE NEW_EXE [--keep DIR] [--ref-cache DIR] [--quick]
+    compare_builds.py [REF_EXE] NEW_EXE [--keep DIR] [--ref-cache DIR] [--quick] [--only NAME...]
 
---ref-cache DIR: the reference runs are read from (or, when missing,
-written to) DIR, so a reference build need not be kept. Prints
-'N passed, N failed'.
+Without REF_EXE the reference is $SANDSPH_REF_EXE; with neither the
+script exits 77 (meson's SKIP) saying why: the meson test
+regression-compare-builds (--quick) compares only when it is set, e.g.
+SANDSPH_REF_EXE=/path/to/old/sandsph meson test -C build regression-compare-builds.
+--quick: the QUICK cases only (4 scenes, 100-300 steps: 12 s for both
+builds on the 2 shared cores, load 11). --ref-cache DIR: the reference runs are
+read from (or, when missing, written to) DIR, so a reference build need
+not be kept. Prints 'N passed, N failed'.
 """
 import argparse
 import glob
@@ -18,10 +23,9 @@ import subprocess
 import sys
 import tempfile
 
-import h5py
-import numpy as np
-
-import isolated
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # tests/
+import isolated  # noqa: E402  a private Open MPI session directory per launch
+import reglib  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 T = os.path.join(ROOT, "tests")
@@ -43,7 +47,8 @@ CASES = [
     ("cubic_heap", os.path.join(T, "physics", "heap.ini"), 1, 1,
      ["--max-steps", "200", "--set", "kernel.type=cubic_spline", "--set", "sph.artificial_stress=true"]),
 ]
-SKIP_ATTRS = {"config", "version", "provenance"}
+# --quick: the k0 method, a 2x2 layout, the S-point's film, the cubic kernel
+QUICK = ("determinism_2x2", "k0_wedge", "spoint", "cubic_heap")
 
 
 def run(exe, case, out):
@@ -59,56 +64,31 @@ def run(exe, case, out):
     return r.returncode
 
 
-def compare(a, b):
-    """Differences between two run directories (empty: identical)."""
-    diffs = []
-    sa = sorted(os.path.basename(f) for f in glob.glob(os.path.join(a, "snap_*.h5")))
-    sb = sorted(os.path.basename(f) for f in glob.glob(os.path.join(b, "snap_*.h5")))
-    if sa != sb:
-        return ["snapshot lists differ: %s vs %s" % (sa, sb)]
-    for s in sa:
-        with h5py.File(os.path.join(a, s), "r") as fa, h5py.File(os.path.join(b, s), "r") as fb:
-            if set(fa.keys()) != set(fb.keys()):
-                diffs.append("%s: datasets %s vs %s" % (s, sorted(fa.keys()), sorted(fb.keys())))
-            for k in sorted(set(fa.keys()) & set(fb.keys())):
-                x, y = fa[k][...], fb[k][...]
-                if x.shape != y.shape or x.tobytes() != y.tobytes():
-                    diffs.append("%s:%s" % (s, k))
-            for k in sorted(set(fa.attrs.keys()) | set(fb.attrs.keys())):
-                if k in SKIP_ATTRS or k not in fa.attrs or k not in fb.attrs:
-                    continue
-                if np.asarray(fa.attrs[k]).tobytes() != np.asarray(fb.attrs[k]).tobytes():
-                    diffs.append("%s:@%s" % (s, k))
-    # series.csv: every column both builds write, as printed (a build may
-    # add columns: they are new measures, not changed results)
-    ra = open(os.path.join(a, "series.csv")).read().splitlines()
-    rb = open(os.path.join(b, "series.csv")).read().splitlines()
-    ha, hb = ra[0].split(","), rb[0].split(",") if rb else []
-    common = [c for c in ha if c in hb]
-    ia, ib = [ha.index(c) for c in common], [hb.index(c) for c in common]
-    if len(ra) != len(rb) or len(common) != len(ha):
-        diffs.append("series.csv: %d vs %d rows, columns %s vs %s" % (len(ra), len(rb), ha, hb))
-    else:
-        for la, lb in zip(ra[1:], rb[1:]):
-            fa_, fb_ = la.split(","), lb.split(",")
-            if [fa_[i] for i in ia] != [fb_[i] for i in ib]:
-                diffs.append("series.csv")
-                break
-    return diffs
-
-
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("ref")
-    ap.add_argument("new")
+    ap.add_argument("exes", nargs="+", metavar="[REF_EXE] NEW_EXE")
     ap.add_argument("--keep")
     ap.add_argument("--ref-cache")
     ap.add_argument("--only", nargs="*")
+    ap.add_argument("--quick", action="store_true")
     a = ap.parse_args()
+    if len(a.exes) > 2:
+        ap.error("at most two executables: [REF_EXE] NEW_EXE")
+    a.new = a.exes[-1]
+    a.ref = a.exes[0] if len(a.exes) == 2 else os.environ.get("SANDSPH_REF_EXE", "")
+    if not a.ref:
+        print("SKIP: no reference build to compare with: give REF_EXE or set SANDSPH_REF_EXE "
+              "to another sandsph executable")
+        return 77
+    for exe in (a.ref, a.new):
+        if not os.access(exe, os.X_OK):
+            print("FAIL: %s is not an executable" % exe)
+            return 1
+    print("reference %s, new %s%s" % (a.ref, a.new, " (quick cases)" if a.quick else ""))
     work = a.keep or tempfile.mkdtemp(prefix="sandsph-compare-")
     passed = failed = 0
     for case in CASES:
-        if a.only and case[0] not in a.only:
+        if a.only and case[0] not in a.only or a.quick and case[0] not in QUICK:
             continue
         name = case[0]
         ref = os.path.join(a.ref_cache or work, "ref_" + name)
@@ -122,7 +102,7 @@ def main():
             print("FAIL: %s: the new build failed" % name)
             failed += 1
             continue
-        d = compare(ref, new)
+        d = reglib.compare(ref, new)
         if d:
             failed += 1
             print("FAIL: %s: %d differences: %s" % (name, len(d), ", ".join(d[:12])))
@@ -133,7 +113,7 @@ def main():
     if not a.keep:
         shutil.rmtree(work, ignore_errors=True)
     print("%d passed, %d failed" % (passed, failed))
-    return 1 if failed else 0
+    return 1 if failed or not passed else 0
 
 
 if __name__ == "__main__":

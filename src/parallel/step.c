@@ -47,7 +47,7 @@ void step_free(struct sph_sim *s) {
 /* A NaN, an Inf or a soil particle outside the domain, or a wall driven
  * out of it (by more than a spacing), stops every rank with the step, the
  * particle and the reason: the first such particle of [b, e) (SIZE_MAX if
- * none), checked by the block's task; the report, made after the tasks for
+ * none), checked by the block's thread; the report, made after the pass for
  * the first block that found one (the particle a check in index order
  * would name), goes into s->failure, whose flag travels with the step's
  * Allreduce, so every rank stops at the same point (exit 1, no MPI_Abort). */
@@ -319,7 +319,7 @@ void step_advance(struct sph_sim *s) {
   }
   if (s->stage == sph_stage_push) s->time += s->dt;
   if (s->cfg.gravity_tilt_rate != 0.0) sim_set_gravity(s, s->time);
-  walls_update(s, s->time, &s->shortening); /* the wall particles moved in the tasks */
+  walls_update(s, s->time, &s->shortening); /* the wall particles moved in the blocks */
   double m[4] = {0, 0, 0, 0};
   for (int k = 0; k < nb; k++)
     for (int q = 0; q < 4; q++)

@@ -1,7 +1,8 @@
 /* One explicit step of the current stage: halo, wall extrapolation, rates
- * and the integrator's update as OpenMP tasks over blocks of cell
- * columns, then the blow-up check, the one Allreduce of the step and the
- * neighbour rebuild. */
+ * and the integrator's update over thread-owned blocks of cell columns
+ * (ordered by flags, not OpenMP tasks: parallel/step.c says why), then the
+ * blow-up check, the one Allreduce of the step and the neighbour rebuild.
+ * The stage loop around it is control/stage.c. */
 #ifndef SANDSPH_PARALLEL_STEP_H
 #define SANDSPH_PARALLEL_STEP_H
 

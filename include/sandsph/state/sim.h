@@ -153,7 +153,7 @@ struct sph_sim {
   struct sph_control_flags control;
   long control_step;
   double wall_start, wall_last_ckpt, wall_last_snap;
-  char failure[640];    /* why this rank stops the run (check_state), "" if fine */
+  char failure[640];    /* why this rank stops the run (parallel/step.c), "" if fine */
 
   /* timings (s) */
   double t_halo, t_rebuild, t_compute, t_output;

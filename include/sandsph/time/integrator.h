@@ -15,7 +15,7 @@ struct sph_integrator {
   const char *name;
   /* Advances the soil of [begin, end) by s->dt from the rates of the step
    * (positions, velocities, density, stress through the material's
-   * constitutive model). Per-particle work only: it runs in tasks. */
+   * constitutive model). Per-particle work only: threads run it on their blocks. */
   void (*advance)(struct sph_sim *s, size_t begin, size_t end);
 };
 

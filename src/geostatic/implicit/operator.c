@@ -121,7 +121,7 @@ void implicit_assemble(struct sph_sim *s, struct implicit_system *sys) {
         sw += kernel_w(k, sqrt(dx * dx + dy * dy));
       }
       /* E: the wall displacement seen by the soil, as the wall velocity in
-       * walls.c with the wall at rest: no-slip u_w = -u~, free slip
+       * walls/ (condition_*.c) with the wall at rest: no-slip u_w = -u~, free slip
        * u_w = u~ - 2 (u~ . n) n, u~ the Shepard average of the soil u */
       const struct sph_wall *wl = &s->walls[p->wall[i]];
       double P[2][2] = {{-1.0, 0.0}, {0.0, -1.0}};

@@ -6,7 +6,7 @@ relaxation at max_steps.
 
 W. warn (the default), under --quiet: the run goes on (exit 0) and says on
    stderr that the stage did not converge, with its numbers.
-S. stop, on 2 ranks: exit 1 on every rank (none hangs), a message that
+S. stop, on 2 ranks: exit 1 exactly, no signal death (none hangs), a message that
    names the checkpoint of the last relaxation step and how to go on, and
    that checkpoint on disk.
 R. The restart of S (1 rank) with a larger max_steps continues the
@@ -18,6 +18,7 @@ import subprocess
 import sys
 import tempfile
 
+import exits  # tests/: the exit codes, a crash told apart
 import isolated  # tests/: a private Open MPI session directory per launch
 import numpy as np
 
@@ -56,9 +57,12 @@ r = sandsph(["--output", s, "--force", "--set", "geostatic.max_steps=100",
              "--set", "geostatic.on_not_converged=stop"] + KEEP, ranks=2)
 ck = os.path.join(s, "checkpoints", "ckpt_0000000100.h5")
 said = r.stderr.strip()
-rep.check(r.returncode != 0 and "NOT converged (max_steps = 100 reached)" in said and
+# exit 1 exactly (a failed run): a crash (-N, 128+N through mpiexec) that
+# happened to print the message is not a clean stop
+code_ok, code_said = exits.expect_exit(r.returncode, exits.FAILED_RUN, r.stdout + r.stderr)
+rep.check(code_ok and "NOT converged (max_steps = 100 reached)" in said and
           "a checkpoint of step 100" in said and "--restart" in said,
-          "S: stop on 2 ranks: exit %d, stderr: %s" % (r.returncode, said[:400]))
+          "S: stop on 2 ranks: %s, stderr: %s" % (code_said, said[:400]))
 rep.check(said.count("sandsph: error:") == 1, "S: one message, from rank 0 (%d)"
           % said.count("sandsph: error:"))
 cdir = os.path.join(s, "checkpoints")

@@ -43,8 +43,22 @@ endif
 conf = configuration_data()
 conf.set_quoted('SANDSPH_VERSION', meson.project_version())
 conf.set('SANDSPH_HAVE_HYPRE', hypre_dep.found() ? 1 : 0)
-# sandsph run / analyze print the result summary with tools/summary.py
+# sandsph run / analyze print the result summary with tools/summary.py and
+# the sandsph Python package, installed into <datadir>/sandsph/{tools,python}
+# (tools/_find_package.py finds python/ beside tools/). The binary looks
+# there relative to itself, so an installed tree can move; only a binary
+# that runs from this build directory falls back to the source tree.
+sandsph_share = get_option('datadir') / 'sandsph'
+install_data('tools/summary.py', 'tools/_find_package.py', install_dir: sandsph_share / 'tools')
+install_subdir('python/sandsph', install_dir: sandsph_share / 'python',
+               exclude_directories: ['__pycache__'])
+if get_option('bindir') == 'bin' and not get_option('datadir').startswith('/')
+  conf.set_quoted('SANDSPH_SHARE_FROM_BIN', '..' / sandsph_share)
+else
+  conf.set_quoted('SANDSPH_SHARE_FROM_BIN', get_option('prefix') / sandsph_share)
+endif
 conf.set_quoted('SANDSPH_TOOLS_DIR', meson.project_source_root() / 'tools')
+conf.set_quoted('SANDSPH_BUILD_BIN_DIR', meson.project_build_root() / 'src')
 vcs = vcs_tag(input: 'src/version.h.in', output: 'version.h',
               command: ['git', 'describe', '--always', '--dirty', '--tags'],
               fallback: meson.project_version())

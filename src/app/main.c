@@ -25,13 +25,37 @@ extern char **environ;
  * against the critical taper, v_rms/V, thrusts; also into summary.json),
  * by Debian's python3 with numpy and h5py. Returns its exit status, or -1
  * with a note when it cannot start (the run's own result is unaffected). */
+/* Where tools/summary.py is: $SANDSPH_TOOLS_DIR; else the installed tools
+ * relative to this binary (<bindir>/../share/sandsph/tools); else, for a
+ * binary running from its build directory only, the source tree. */
+static void summary_script(char *script, size_t n) {
+  if (getenv("SANDSPH_TOOLS_DIR")) {
+    snprintf(script, n, "%s/summary.py", getenv("SANDSPH_TOOLS_DIR"));
+    return;
+  }
+  char exe[SPH_PATH_MAX] = "", bin[SPH_PATH_MAX] = "";
+  const ssize_t len = readlink("/proc/self/exe", exe, sizeof exe - 1);
+  if (len > 0) {
+    exe[len] = 0;
+    char *slash = strrchr(exe, '/');
+    if (slash) *slash = 0;
+  }
+  if (!realpath(SANDSPH_BUILD_BIN_DIR, bin)) bin[0] = 0;
+  if (exe[0] && bin[0] && !strcmp(exe, bin))
+    snprintf(script, n, "%s/summary.py", SANDSPH_TOOLS_DIR); /* an uninstalled build */
+  else if (SANDSPH_SHARE_FROM_BIN[0] == '/')
+    snprintf(script, n, "%s/tools/summary.py", SANDSPH_SHARE_FROM_BIN);
+  else
+    snprintf(script, n, "%s/%s/tools/summary.py", exe, SANDSPH_SHARE_FROM_BIN);
+}
+
 static int print_summary(const char *dir) {
-  const char *tools = getenv("SANDSPH_TOOLS_DIR") ? getenv("SANDSPH_TOOLS_DIR") : SANDSPH_TOOLS_DIR;
-  char script[SPH_PATH_MAX + 32];
-  snprintf(script, sizeof script, "%s/summary.py", tools);
+  char script[3 * SPH_PATH_MAX];
+  summary_script(script, sizeof script);
   const char *py = access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
   if (access(script, R_OK) != 0) {
-    fprintf(stderr, "sandsph: no summary: %s not found (set SANDSPH_TOOLS_DIR)\n", script);
+    fprintf(stderr, "sandsph: no summary: %s not found (install sandsph, or set "
+                    "SANDSPH_TOOLS_DIR to a tools/ folder)\n", script);
     return -1;
   }
   fflush(stdout);

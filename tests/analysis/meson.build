@@ -15,3 +15,7 @@ foreach t : [
   test('analysis-' + t[0], python3, args: [files(t[1])] + t[2], env: analysis_env,
        suite: 'analysis', timeout: t[3], is_parallel: t[0] != 'scenes')
 endforeach
+# the installed binary finds the installed summary, not the source tree
+test('analysis-installed-summary', python3,
+     args: [files('check_installed_summary.py'), meson.project_build_root(), sandsph_exe],
+     env: analysis_env, suite: 'analysis', timeout: 120, is_parallel: false)

@@ -210,17 +210,18 @@ int main(int argc, char **argv) {
 
   static struct sph_sim sim;
   int nerr = simulation_init(&sim, &cfg, MPI_COMM_WORLD, quiet);
+  /* from here on the run's one config is sim.cfg (the loaded one was copied in) */
   if (nerr) {
     MPI_Finalize();
     return sph_exit_bad_input;
   }
   sph_message("sandsph %s: scene '%s' from %s: %lld soil + %lld wall particles, "
               "spacing %g m, h = %g m, %d rank(s) x %d thread(s), cells %d x %d",
-              SANDSPH_GIT_VERSION, cfg.name, scene, (long long)sim.n_soil_global,
-              (long long)sim.n_wall_global, cfg.spacing, sim.h, sim.nranks,
+              SANDSPH_GIT_VERSION, sim.cfg.name, scene, (long long)sim.n_soil_global,
+              (long long)sim.n_wall_global, sim.cfg.spacing, sim.h, sim.nranks,
               omp_get_max_threads(), sim.grid.ncx, sim.grid.ncy);
   char qs_line[512];
-  for (int l = 0, len; (len = config_quasi_static_describe(&cfg, l, qs_line, sizeof qs_line)) >= 0;
+  for (int l = 0, len; (len = config_quasi_static_describe(&sim.cfg, l, qs_line, sizeof qs_line)) >= 0;
        l++)
     if (len > 0) sph_message("%s", qs_line);
   if (check_only) {
@@ -233,7 +234,7 @@ int main(int argc, char **argv) {
   int exists = 0;
   if (sph_rank() == 0) {
     char probe[SPH_PATH_MAX + 32];
-    snprintf(probe, sizeof probe, "%s/config.ini", cfg.output_dir);
+    snprintf(probe, sizeof probe, "%s/config.ini", sim.cfg.output_dir);
     exists = access(probe, F_OK) == 0;
   }
   MPI_Bcast(&exists, 1, MPI_INT, 0, MPI_COMM_WORLD);
@@ -255,16 +256,15 @@ int main(int argc, char **argv) {
     if (!outdir) { /* continue in the run directory the checkpoint belongs to */
       char *slash = strrchr(ckpt, '/');
       if (slash && slash - ckpt >= 12 && !strncmp(slash - 12, "/checkpoints", 12))
-        snprintf(cfg.output_dir, sizeof cfg.output_dir, "%.*s", (int)(slash - 12 - ckpt), ckpt);
+        snprintf(sim.cfg.output_dir, sizeof sim.cfg.output_dir, "%.*s", (int)(slash - 12 - ckpt), ckpt);
       else if (slash && slash - ckpt == 11 && !strncmp(ckpt, "checkpoints", 11))
-        snprintf(cfg.output_dir, sizeof cfg.output_dir, ".");
-      snprintf(sim.cfg.output_dir, sizeof sim.cfg.output_dir, "%s", cfg.output_dir);
+        snprintf(sim.cfg.output_dir, sizeof sim.cfg.output_dir, ".");
     }
   }
   if (exists && !force && !restart) {
     if (sph_rank() == 0)
       fprintf(stderr, "sandsph: %s already holds a run; use --force to overwrite or "
-                      "--output for another directory\n", cfg.output_dir);
+                      "--output for another directory\n", sim.cfg.output_dir);
     simulation_free(&sim);
     MPI_Finalize();
     return sph_exit_bad_input;
@@ -297,7 +297,7 @@ int main(int argc, char **argv) {
       return rc == 1 ? sph_exit_bad_input : sph_exit_failed_run;
     }
   }
-  struct sph_output *out = output_open_mode(cfg.output_dir, &cfg, MPI_COMM_WORLD, restart != NULL);
+  struct sph_output *out = output_open_mode(sim.cfg.output_dir, &sim.cfg, MPI_COMM_WORLD, restart != NULL);
   if (!out) {
     simulation_free(&sim);
     MPI_Finalize();
@@ -331,7 +331,7 @@ int main(int argc, char **argv) {
   control_install_signal_handlers(); /* again: MPI start-up may have set its own */
   if (simulation_run(&sim, out, max_steps) < 0) {
     sph_message("stopped at step %ld; continue with: sandsph run %s --restart %s", sim.total_steps,
-                scene, cfg.output_dir);
+                scene, sim.cfg.output_dir);
     output_close(out);
     simulation_free(&sim);
     free(sets);
@@ -343,7 +343,7 @@ int main(int argc, char **argv) {
   char done_dir[SPH_PATH_MAX + 64];
   snprintf(done_dir, sizeof done_dir, "%s", output_dir(out));
   int mobile = 0;
-  for (int w = 0; w < cfg.nwalls; w++) mobile |= cfg.walls[w].mobile;
+  for (int w = 0; w < sim.cfg.nwalls; w++) mobile |= sim.cfg.walls[w].mobile;
   if (summary < 0) summary = !quiet && isatty(STDOUT_FILENO);
   output_close(out);
   simulation_free(&sim);

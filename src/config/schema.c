@@ -54,7 +54,7 @@ static const struct config_enum_name region_shape_names[] = {
     {"box", sph_shape_box}, {"polygon", sph_shape_polygon}, {NULL, 0}};
 static const struct config_enum_name wall_shape_names[] = {
     {"box", sph_shape_box}, {"segment", sph_shape_segment}, {"polygon", sph_shape_polygon},
-    {NULL, 0}};
+    {"circle", sph_shape_circle}, {NULL, 0}};
 static const struct config_enum_name side_names[] = {
     {"left", sph_wall_side_left}, {"right", sph_wall_side_right}, {NULL, 0}};
 static const struct config_enum_name slip_names[] = {
@@ -371,7 +371,10 @@ static const struct config_key material_keys[] = {
     {.name = "model", ENUM(constitutive_model_names), .unit = "", .def = "drucker_prager",
      .offset = MAT(model),
      .doc = "constitutive model (src/constitutive/): drucker_prager (elastic-perfectly "
-            "plastic, the paper's) or elastic (linear, ignores friction, dilation, cohesion)"},
+            "plastic, the paper's), drucker_prager_softening (friction and cohesion fall "
+            "linearly with the plastic strain eps_p from friction, cohesion to "
+            "friction_residual, cohesion_residual between softening_start and softening_end) "
+            "or elastic (linear, ignores friction, dilation, cohesion)"},
     {.name = "dp_match", ENUM(dp_match_names), .unit = "", .def = "plane_strain",
      .offset = MAT(dp_match),
      .doc = "how the Drucker-Prager cone is fitted to Mohr-Coulomb: plane_strain (the "
@@ -379,6 +382,21 @@ static const struct config_key material_keys[] = {
             "in-plane, 26.9 deg on a psi = 0 band for phi = 32), plane_strain_flow (the "
             "plane-strain flow state meets phi for the chosen psi; = plane_strain at psi = "
             "phi), compression_cone (triaxial outer cone)"},
+    {.name = "friction_residual", DOUBLE, .unit = "deg", .def = "27", IN(0, 89),
+     .offset = MAT(friction_residual),
+     .doc = "drucker_prager_softening: friction angle once eps_p >= softening_end, <= "
+            "friction (Buiter et al. 2016 sand: 36 -> 31)"},
+    {.name = "cohesion_residual", DOUBLE, .unit = "Pa", .def = "10", GE(0),
+     .offset = MAT(cohesion_residual),
+     .doc = "drucker_prager_softening: cohesion once eps_p >= softening_end, <= cohesion"},
+    {.name = "softening_start", DOUBLE, .unit = "", .def = "0.5", GE(0),
+     .offset = MAT(softening_start),
+     .doc = "drucker_prager_softening: accumulated plastic strain eps_p (sum of ||deps^p||, "
+            "tensor norm) where softening starts; peak strength below"},
+    {.name = "softening_end", DOUBLE, .unit = "", .def = "1", GT(0),
+     .offset = MAT(softening_end),
+     .doc = "drucker_prager_softening: plastic strain where the residual strength is "
+            "reached, > softening_start"},
 };
 
 static const struct config_key region_keys[] = {
@@ -406,8 +424,9 @@ static const struct config_key region_keys[] = {
 static const struct config_key wall_keys[] = {
     {.name = "shape", ENUM(wall_shape_names), .unit = "", .def = NULL,
      .offset = WAL(shape),
-     .doc = "box (filled with lattice particles), segment, or polygon (a rigid body "
-            "filled with particles: rows along its edges, the lattice inside)"},
+     .doc = "box (filled with lattice particles), segment, polygon (a rigid body "
+            "filled with particles: rows along its edges, the lattice inside), or circle "
+            "(a rigid disc filled with rings of particles at the spacing)"},
     {.name = "box", LIST(4), .unit = "m", .def = NULL, .when_key = "shape",
      .when_value = "box", .offset = WAL(box),
      .doc = "xmin xmax ymin ymax, inside the domain"},
@@ -420,12 +439,19 @@ static const struct config_key wall_keys[] = {
      .when_key = "shape", .when_value = "polygon", .offset = WAL(vertices),
      .doc = "x0 y0 x1 y1 ...: 3 to 32 vertices, inside the domain, non-zero area, "
             "not crossing itself"},
+    {.name = "centre", LIST(2), .unit = "m", .def = NULL, .when_key = "shape",
+     .when_value = "circle", .offset = WAL(centre),
+     .doc = "x y of the disc's centre; the disc must lie inside the domain"},
+    {.name = "radius", DOUBLE, .unit = "m", .def = NULL, GT(0), .when_key = "shape",
+     .when_value = "circle", .offset = WAL(radius),
+     .doc = "of the disc: at least 2 spacings and the smoothing length h"},
     {.name = "side", ENUM(side_names), .unit = "", .def = "left",
      .offset = WAL(side),
      .doc = "segment: particle layers on the left or right of p0 -> p1"},
     {.name = "layers", INT, .unit = "", .def = "3", IN(3, 10),
      .offset = WAL(layers),
-     .doc = "segment: number of particle layers; polygon: rows along each edge"},
+     .doc = "segment: number of particle layers; polygon: rows along each edge; "
+            "circle: not used (rings down to the centre)"},
     {.name = "velocity", LIST(2), .unit = "m/s", .def = "0 0",
      .offset = WAL(velocity),
      .doc = "vx vy after the geostatic stage; non-zero makes the wall mobile"},

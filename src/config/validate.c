@@ -214,6 +214,26 @@ void cfg_load_check_consistency(struct load_state *st) {
       cfg_load_key_error(st, smat, i, "dilation",
                      "must not exceed friction (%g deg), got %g", m->friction,
                      m->dilation);
+    /* softening keys: checked only for the model that reads them (other
+     * models ignore them; the resolved config lists them for every
+     * material, so they must stay accepted there) */
+    if (!(key_fine(st, smat, i, "model") && m->model == constitutive_drucker_prager_softening))
+      continue;
+    if (key_fine(st, smat, i, "friction_residual") && key_fine(st, smat, i, "friction") &&
+        m->friction_residual > m->friction)
+      cfg_load_key_error(st, smat, i, "friction_residual",
+                         "must not exceed friction (%g deg, the peak), got %g", m->friction,
+                         m->friction_residual);
+    if (key_fine(st, smat, i, "cohesion_residual") && key_fine(st, smat, i, "cohesion") &&
+        m->cohesion_residual > m->cohesion)
+      cfg_load_key_error(st, smat, i, "cohesion_residual",
+                         "must not exceed cohesion (%g Pa, the peak), got %g", m->cohesion,
+                         m->cohesion_residual);
+    if (key_fine(st, smat, i, "softening_start") && key_fine(st, smat, i, "softening_end") &&
+        !(m->softening_start < m->softening_end))
+      cfg_load_key_error(st, smat, i, "softening_end",
+                         "must be greater than softening_start (%g), got %g",
+                         m->softening_start, m->softening_end);
   }
 
   if (cfg->nregions == 0)
@@ -254,11 +274,32 @@ void cfg_load_check_consistency(struct load_state *st) {
     if (wl->shape == sph_shape_polygon && key_given(st, swal, i, "vertices") &&
         wl->nvertices >= 3)
       load_check_polygon(st, &b, swal, i, wl->vertices, wl->nvertices);
-    if (wl->shape == sph_shape_polygon && wl->slip != sph_slip_noslip &&
-        key_fine(st, swal, i, "slip"))
+    if ((wl->shape == sph_shape_polygon || wl->shape == sph_shape_circle) &&
+        wl->slip != sph_slip_noslip && key_fine(st, swal, i, "slip"))
       cfg_load_key_error(st, swal, i, "slip",
-                         "a polygon wall is no-slip only: free slip and Coulomb friction need "
-                         "one wall normal (use box or segment walls for them)");
+                         "a %s wall is no-slip only: free slip and Coulomb friction need "
+                         "one wall normal (use box or segment walls for them)",
+                         wl->shape == sph_shape_circle ? "circle" : "polygon");
+    if (wl->shape == sph_shape_circle && key_given(st, swal, i, "radius")) {
+      /* walls/shape_circle.c: the rim's particles must not reach the soil
+       * across the disc (2 r >= the support 2 h) */
+      const double rmin = fmax(2.0 * cfg->spacing, cfg->h_over_spacing * cfg->spacing);
+      if (key_fine(st, spar, 0, "spacing") && key_fine(st, cfg_section_index("kernel"), 0,
+                                                       "h_over_spacing") &&
+          !(wl->radius >= rmin * (1 - 1e-9)))
+        cfg_load_key_error(st, swal, i, "radius",
+                           "must be at least %g m (2 spacings and the smoothing length h = "
+                           "%g m: the rim's particles must not reach the soil across the "
+                           "disc), got %g", rmin, cfg->h_over_spacing * cfg->spacing,
+                           wl->radius);
+      else if (b.ok && key_given(st, swal, i, "centre")) {
+        const double *o = wl->centre, r = wl->radius;
+        if (!(point_inside(&b, o[0] - r, o[1] - r) && point_inside(&b, o[0] + r, o[1] + r)))
+          cfg_load_key_error(st, swal, i, "centre",
+                             "the disc of centre (%g, %g) and radius %g is not inside the "
+                             "domain %g %g %g %g", o[0], o[1], r, d[0], d[1], d[2], d[3]);
+      }
+    }
     if (wl->shape == sph_shape_segment && key_given(st, swal, i, "segment")) {
       const double *g = wl->segment;
       if (hypot(g[2] - g[0], g[3] - g[1]) <= 0)
@@ -303,6 +344,9 @@ void cfg_load_check_consistency(struct load_state *st) {
       lo[0] = wl->box[0]; hi[0] = wl->box[1]; lo[1] = wl->box[2]; hi[1] = wl->box[3];
     } else if (wl->shape == sph_shape_polygon) {
       polygon_bounds(wl->vertices, wl->nvertices, lo, hi);
+    } else if (wl->shape == sph_shape_circle) {
+      lo[0] = wl->centre[0] - wl->radius; hi[0] = wl->centre[0] + wl->radius;
+      lo[1] = wl->centre[1] - wl->radius; hi[1] = wl->centre[1] + wl->radius;
     } else {
       lo[0] = fmin(wl->segment[0], wl->segment[2]); hi[0] = fmax(wl->segment[0], wl->segment[2]);
       lo[1] = fmin(wl->segment[1], wl->segment[3]); hi[1] = fmax(wl->segment[1], wl->segment[3]);

@@ -128,7 +128,9 @@ int dp_update(const struct dp_params *p, double sig[6], const double deps[6],
  * the cone and the apex results computed with dp_update's operations and
  * keeps the one dp_update's tests pick. */
 static SPH_AVX512 void dp_update8(const struct constitutive_params *par, double sig[6][8],
-                                  const double deps[6][8], double dep[8], unsigned lanes) {
+                                  const double deps[6][8], const double eps_p[8], double dep[8],
+                                  unsigned lanes) {
+  (void)eps_p; /* no state: perfect plasticity */
   const struct dp_params *p = (const struct dp_params *)par->v;
   const __mmask8 lm = (__mmask8)lanes;
   const double K = p->K, G2 = 2.0 * p->G;
@@ -203,7 +205,8 @@ static void dp_moduli(const struct constitutive_params *par, double *K, double *
 }
 
 static int dp_update_op(const struct constitutive_params *par, double sig[6], const double deps[6],
-                        double *deps_p_norm) {
+                        double eps_p, double *deps_p_norm) {
+  (void)eps_p; /* no state: perfect plasticity */
   return dp_update((const struct dp_params *)par->v, sig, deps, deps_p_norm);
 }
 

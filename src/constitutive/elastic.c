@@ -16,7 +16,8 @@ static void elastic_moduli(const struct constitutive_params *par, double *K, dou
 }
 
 static int elastic_update(const struct constitutive_params *par, double sig[6],
-                          const double deps[6], double *deps_p_norm) {
+                          const double deps[6], double eps_p, double *deps_p_norm) {
+  (void)eps_p;
   const double K = par->v[P_K], G = par->v[P_G];
   const double ev = deps[0] + deps[1] + deps[2];
   for (int q = 0; q < 3; q++) sig[q] += K * ev + 2.0 * G * (deps[q] - ev / 3.0);

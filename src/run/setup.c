@@ -29,7 +29,11 @@ int simulation_init(struct sph_sim *s, const struct sph_config *cfg, MPI_Comm co
     struct sph_material *mat = &s->mat[m];
     const struct constitutive_input in = {.young = mc->young, .poisson = mc->poisson,
                                           .friction = mc->friction, .dilation = mc->dilation,
-                                          .cohesion = mc->cohesion, .dp_match = mc->dp_match};
+                                          .cohesion = mc->cohesion, .dp_match = mc->dp_match,
+                                          .friction_residual = mc->friction_residual,
+                                          .cohesion_residual = mc->cohesion_residual,
+                                          .softening_start = mc->softening_start,
+                                          .softening_end = mc->softening_end};
     mat->model = constitutive_model(mc->model);
     if (!mat->model) sph_error("material %s: unknown constitutive model %d", mc->name, mc->model);
     mat->model->init(&mat->par, &in);

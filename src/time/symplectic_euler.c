@@ -54,7 +54,7 @@ static inline long advance_one(struct sph_sim *s, size_t i) {
   double sig[6];
   for (int q = 0; q < 6; q++) sig[q] = p->sig[q][i];
   double dep = 0.0;
-  m->model->update(&m->par, sig, deps, &dep);
+  m->model->update(&m->par, sig, deps, p->eps_p[i], &dep);
   /* Jaumann: sigma += dt (w sigma - sigma w), w_xy = (l_xy - l_yx)/2 */
   const double w = 0.5 * (l01 - l10) * dt;
   const double sxx = sig[S_XX], syy = sig[S_YY], sxy = sig[S_XY];
@@ -120,7 +120,7 @@ static SPH_AVX512 long advance8(struct sph_sim *s, size_t i0, __mmask8 lanes,
   _mm512_storeu_pd(deps[4], zero);
   _mm512_storeu_pd(deps[5], zero);
   for (int q = 0; q < 6; q++) _mm512_storeu_pd(sig[q], _mm512_loadu_pd(p->sig[q] + i0));
-  m->model->update8(&m->par, sig, (const double(*)[8])deps, dep, lanes);
+  m->model->update8(&m->par, sig, (const double(*)[8])deps, p->eps_p + i0, dep, lanes);
   /* Jaumann: sigma += dt (w sigma - sigma w), w_xy = (l_xy - l_yx)/2 */
   const __m512d w = _mm512_set1_pd(0.5) * (l01 - l10) * vdt;
   const __m512d sxx = _mm512_loadu_pd(sig[S_XX]), syy = _mm512_loadu_pd(sig[S_YY]);
@@ -142,7 +142,8 @@ static void symplectic_euler_advance(struct sph_sim *s, size_t begin, size_t end
 #if SPH_HAVE_AVX512
   if (sph_simd_available()) {
     /* blocks of 8 particles whose soil has one material with update8 as
-     * vectors, the others below one by one */
+     * vectors, the others (mixed blocks, models without update8) below one
+     * by one */
     const size_t nblk = (end - begin) / 8;
 #pragma omp parallel for schedule(static) reduction(+ : contacts)
     for (size_t k = 0; k < nblk; k++) {

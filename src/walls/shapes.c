@@ -4,7 +4,7 @@
 #include "sandsph/walls/shapes.h"
 
 static const struct wall_shape *const shapes[] = {&wall_shape_box, &wall_shape_segment,
-                                                   &wall_shape_polygon};
+                                                   &wall_shape_polygon, &wall_shape_circle};
 
 const struct wall_shape *wall_shape_of(int id) {
   for (size_t i = 0; i < sizeof shapes / sizeof shapes[0]; i++)

@@ -14,6 +14,8 @@ foreach t : [
     ['stability-boundary', 'check_stability_boundary.py', []],
     ['determinism', 'check_determinism.py', []],
     ['lattice-faces', 'check_lattice_faces.py', []],
+    ['softening', 'check_softening.py', []],
+    ['circle-wall', 'check_circle_wall.py', []],
   ]
   test('physics-' + t[0], python3,
        args: [files(t[1]), sandsph_exe] + t[2],

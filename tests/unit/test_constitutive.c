@@ -57,7 +57,7 @@ int main(void) {
     const double *de = paths[k];
     const double tr = de[0] + de[1] + de[2];
     for (int q = 0; q < 6; q++) want[q] = sig0[q] + 2 * mu * de[q] + (q < 3 ? lam * tr : 0.0);
-    int st = m->update(&par, sig, de, &dep);
+    int st = m->update(&par, sig, de, 0.0, &dep);
     double err = 0;
     for (int q = 0; q < 6; q++) err = fmax(err, fabs(sig[q] - want[q]) / (fabs(want[q]) + 1.0));
     char what[96];
@@ -79,7 +79,7 @@ int main(void) {
     double a[6], b[6], da = 0, db = 0;
     memcpy(a, sig0, sizeof a);
     memcpy(b, sig0, sizeof b);
-    int sa = dp->update(&dpar, a, paths[k], &da), sb = dp_update(&direct, b, paths[k], &db);
+    int sa = dp->update(&dpar, a, paths[k], 0.0, &da), sb = dp_update(&direct, b, paths[k], &db);
     same &= sa == sb && !memcmp(a, b, sizeof a) && da == db;
     if (sa >= 0 && sa < 3) seen[sa] = 1;
   }

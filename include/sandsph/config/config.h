@@ -30,7 +30,9 @@ enum sph_geo_method { sph_geo_damped = 0, sph_geo_k0 = 1, sph_geo_implicit = 2 }
 enum sph_geo_k0 { sph_geo_k0_elastic = 0, sph_geo_k0_jaky = 1 };
 enum sph_geo_solver { sph_geo_gmres = 0, sph_geo_bicgstab = 1 };
 enum sph_geo_unconverged { sph_geo_unconverged_warn = 0, sph_geo_unconverged_stop = 1 };
-enum sph_shape { sph_shape_box = 0, sph_shape_polygon = 1, sph_shape_segment = 2 };
+enum sph_shape {
+  sph_shape_box = 0, sph_shape_polygon = 1, sph_shape_segment = 2, sph_shape_circle = 3
+};
 enum sph_slip { sph_slip_noslip = 0, sph_slip_freeslip = 1, sph_slip_coulomb = 2 };
 enum sph_wall_stress { sph_wall_stress_diagonal = 0, sph_wall_stress_isotropic = 1 };
 enum sph_wall_side { sph_wall_side_left = 0, sph_wall_side_right = 1 };
@@ -60,6 +62,10 @@ struct sph_material_config {
   double cohesion;    /* Pa */
   int model;          /* enum constitutive_model_id */
   int dp_match;       /* enum sph_dp_match */
+  double friction_residual;  /* deg, drucker_prager_softening */
+  double cohesion_residual;  /* Pa, drucker_prager_softening */
+  double softening_start;    /* plastic strain, drucker_prager_softening */
+  double softening_end;      /* plastic strain, drucker_prager_softening */
 };
 
 /* [region.NAME]: soil particles on the lattice inside the shape */
@@ -81,13 +87,15 @@ struct sph_region_config {
 struct sph_wall_config {
   char name[SPH_NAME_MAX];
   int line;
-  int shape;                   /* box, segment or polygon */
+  int shape;                   /* box, segment, polygon or circle */
   double box[4];               /* xmin xmax ymin ymax, m (filled with lattice) */
   double segment[4];           /* x0 y0 x1 y1, m */
   int side;                    /* segment: particles on the left/right of p0->p1 */
   int layers;                  /* segment, polygon: particle layers along the edges (>= 3) */
   int nvertices;               /* polygon */
   double vertices[2 * SPH_MAX_VERTICES]; /* polygon: x0 y0 x1 y1 ..., m (filled) */
+  double centre[2];            /* circle: x y, m */
+  double radius;               /* circle: m (filled disc) */
   double velocity[2];          /* m/s, prescribed after the geostatic stage */
   double ramp_time;            /* s, velocity ramps linearly from 0 */
   int slip;                    /* enum sph_slip (walls/conditions.h) */

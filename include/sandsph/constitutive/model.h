@@ -14,7 +14,7 @@
 #include "sandsph/core/named.h"
 
 /* The registry, in the order of enum constitutive_model_id. */
-#define CONSTITUTIVE_MODELS(X) X(drucker_prager) X(elastic)
+#define CONSTITUTIVE_MODELS(X) X(drucker_prager) X(elastic) X(drucker_prager_softening)
 
 enum constitutive_model_id {
 #define CONSTITUTIVE_ENUM(name) constitutive_##name,
@@ -29,10 +29,15 @@ struct constitutive_input {
   double friction, dilation;  /* deg */
   double cohesion;            /* Pa */
   int dp_match;               /* enum dp_match */
+  /* drucker_prager_softening: residual strength and the plastic-strain
+   * range over which friction and cohesion fall to it */
+  double friction_residual;   /* deg */
+  double cohesion_residual;   /* Pa */
+  double softening_start, softening_end; /* accumulated plastic strain, - */
 };
 
 /* Parameters of one material, in the model's own layout. */
-#define CONSTITUTIVE_PARAMS_MAX 16
+#define CONSTITUTIVE_PARAMS_MAX 24
 struct constitutive_params {
   double v[CONSTITUTIVE_PARAMS_MAX];
 };
@@ -49,17 +54,22 @@ struct constitutive_model {
    * the implicit geostatic operator). */
   void (*moduli)(const struct constitutive_params *par, double *K, double *G);
   /* One strain increment deps (= dt d): sig (in/out) <- return(sig +
-   * C:deps); *deps_p_norm = ||deps^p|| (tensor norm). Returns an enum
-   * constitutive_state. Pure: it runs in parallel on many particles. */
+   * C:deps); *deps_p_norm = ||deps^p|| (tensor norm). eps_p is the
+   * particle's accumulated plastic strain before this increment (the sum
+   * of the deps_p_norm so far, p->eps_p), the state of a softening model;
+   * models without state ignore it. Returns an enum constitutive_state.
+   * Pure: it runs in parallel on many particles. */
   int (*update)(const struct constitutive_params *par, double sig[6], const double deps[6],
-                double *deps_p_norm);
-  /* Optional (NULL: none): update of 8 particles at once, component q of
-   * particle l in sig[q][l], deps[q][l], dep[l], for the lanes l set in
+                double eps_p, double *deps_p_norm);
+  /* Optional (NULL: none; the integrator then runs update lane by lane):
+   * update of 8 particles at once, component q of particle l in
+   * sig[q][l], deps[q][l], eps_p[l], dep[l], for the lanes l set in
    * `lanes` (others untouched); with the operations of update per lane,
    * so the same bits. An AVX-512 function (core/simd.h), called only when
    * sph_simd_available(). */
   void (*update8)(const struct constitutive_params *par, double sig[6][8],
-                  const double deps[6][8], double dep[8], unsigned lanes);
+                  const double deps[6][8], const double eps_p[8], double dep[8],
+                  unsigned lanes);
 };
 
 #define CONSTITUTIVE_DECLARE(name) extern const struct constitutive_model constitutive_model_##name;

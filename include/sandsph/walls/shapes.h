@@ -1,8 +1,10 @@
 /* Wall shapes: which particles a [wall.NAME] section makes and what the
  * rest of the code needs of its geometry. A shape is one file,
  * src/walls/shape_<name>.c, defining `const struct wall_shape
- * wall_shape_<name>`, one line in the table of src/walls/shapes.c, and its
- * name and geometry keys in the config schema ([wall.NAME] shape). */
+ * wall_shape_<name>`, one line in the table of src/walls/shapes.c, its
+ * extern below, and in the config its enum value and fields (config.h),
+ * its name and geometry keys (schema.c) and its checks (validate.c); the
+ * list: docs/architecture.md, "Where a variant plugs in". */
 #ifndef SANDSPH_WALLS_SHAPES_H
 #define SANDSPH_WALLS_SHAPES_H
 
@@ -29,6 +31,7 @@ struct wall_shape {
 /* The shape of an enum sph_shape (NULL if it is not a wall shape). */
 const struct wall_shape *wall_shape_of(int id);
 
-extern const struct wall_shape wall_shape_box, wall_shape_segment, wall_shape_polygon;
+extern const struct wall_shape wall_shape_box, wall_shape_segment, wall_shape_polygon,
+    wall_shape_circle;
 
 #endif

@@ -1,0 +1,91 @@
+/* Drucker-Prager with linear strain softening of friction and cohesion:
+ * the strain-softening sand of most wedge codes in Buiter et al. (2016,
+ * J. Struct. Geol. 92; e.g. quartz sand phi 36 -> 31 deg over a strain of
+ * 0.5 -> 1.0, c not softened).
+ *
+ * Law, with e = the particle's accumulated plastic strain eps_p (the sum of
+ * ||deps^p||, tensor norm, that every soil particle carries, checkpoints
+ * and writes as eps_p) and t = (e - e0) / (e1 - e0) clipped to [0, 1]:
+ *   phi(e) = phi0 + t (phi1 - phi0),   c(e) = c0 + t (c1 - c0),
+ * e0, e1 = softening_start, softening_end; phi0, c0 = friction, cohesion
+ * (peak); phi1, c1 = friction_residual, cohesion_residual.
+ * Dilation: psi(e) = min(psi, phi(e)): kept as given (the usual psi = 0
+ * unchanged) but never above the current friction, because a dilatancy
+ * slope above the friction slope is not admissible and the
+ * plane_strain_flow fit assumes psi <= phi; the config only checks
+ * psi <= phi0.
+ *
+ * Return: the perfectly plastic closed-form return of drucker_prager.c
+ * (dp_update) with the cone that the material's dp_match fit gives for
+ * phi(e), psi(e), c(e) (dp_params_from_mohr_coulomb). e is the value before
+ * the increment (explicit in the state: the strength of a step is that of
+ * the strain reached at its start; no iteration on e + deps_p, whose change
+ * in one step is ~1e-5). Below e0 the stored peak cone and beyond e1 the
+ * stored residual cone are used, so there the result is drucker_prager's
+ * with those values, bit for bit; in between the cone is re-fitted per
+ * particle per update (one dp_params_from_mohr_coulomb: ~4 transcendental
+ * calls and 3 square roots, some 50-100 ns, about the cost of the return
+ * itself), only for the particles inside the softening range.
+ *
+ * No update8: the cone differs per lane, so the integrator runs the scalar
+ * update lane by lane for this model. The state variable is p->eps_p (a
+ * per-model state-variable mechanism is a later step of issue 25). */
+#include <math.h>
+
+#include "sandsph/constitutive/drucker_prager.h"
+#include "sandsph/constitutive/model.h"
+
+/* The layout of constitutive_params.v */
+struct dps_params {
+  struct dp_params peak, residual; /* the fits at e <= e0 and e >= e1 */
+  double young, poisson;
+  double phi0, phi1, psi, c0, c1; /* deg, deg, deg, Pa, Pa */
+  double e0, e1;
+  double match; /* enum sph_dp_match */
+};
+
+_Static_assert(sizeof(struct dps_params) <= sizeof(struct constitutive_params),
+               "dps_params must fit struct constitutive_params");
+
+/* The cone for friction phi and cohesion c (psi capped at phi). */
+static void dps_fit(struct dp_params *out, const struct dps_params *q, double phi, double c) {
+  dp_params_from_mohr_coulomb(out, q->young, q->poisson, phi, fmin(q->psi, phi), c,
+                              (int)q->match);
+}
+
+static void dps_init(struct constitutive_params *par, const struct constitutive_input *in) {
+  struct dps_params *q = (struct dps_params *)par->v;
+  q->young = in->young;
+  q->poisson = in->poisson;
+  q->phi0 = in->friction;
+  q->phi1 = in->friction_residual;
+  q->psi = in->dilation;
+  q->c0 = in->cohesion;
+  q->c1 = in->cohesion_residual;
+  q->e0 = in->softening_start;
+  q->e1 = in->softening_end;
+  q->match = in->dp_match;
+  dps_fit(&q->peak, q, q->phi0, q->c0);
+  dps_fit(&q->residual, q, q->phi1, q->c1);
+}
+
+static void dps_moduli(const struct constitutive_params *par, double *K, double *G) {
+  const struct dps_params *q = (const struct dps_params *)par->v;
+  *K = q->peak.K;
+  *G = q->peak.G;
+}
+
+static int dps_update(const struct constitutive_params *par, double sig[6], const double deps[6],
+                      double eps_p, double *deps_p_norm) {
+  const struct dps_params *q = (const struct dps_params *)par->v;
+  if (eps_p <= q->e0) return dp_update(&q->peak, sig, deps, deps_p_norm);
+  if (eps_p >= q->e1) return dp_update(&q->residual, sig, deps, deps_p_norm);
+  const double t = (eps_p - q->e0) / (q->e1 - q->e0);
+  struct dp_params now;
+  dps_fit(&now, q, q->phi0 + t * (q->phi1 - q->phi0), q->c0 + t * (q->c1 - q->c0));
+  return dp_update(&now, sig, deps, deps_p_norm);
+}
+
+const struct constitutive_model constitutive_model_drucker_prager_softening = {
+    .name = "drucker_prager_softening", .init = dps_init, .moduli = dps_moduli,
+    .update = dps_update};

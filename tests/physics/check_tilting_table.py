@@ -12,14 +12,17 @@ phi) = 26.87 deg (measured: 26.87). The no-slip Adami base has no
 friction of its own: the layer fails in the soil next to it. With the
 Table 1 cohesion (10 Pa) the limit rises by about c/N (docs/results.md).
 The paper's 0.79 phi = 25.3 deg is not what this boundary gives.
-A restart from a checkpoint in the middle of the ramp must end
-bit-identical to the uninterrupted run (the tilt follows the push time),
-and so must a run on 2 ranks."""
+A restart from a checkpoint in the middle of the ramp, into a fresh
+directory, must resume there and end with every dataset of every snapshot
+and series.csv bit-identical to the uninterrupted run (the tilt follows
+the push time; tests/restartcheck.py), and a run on 2 ranks must end
+bit-identical."""
 import math
 import sys
 
 import numpy as np
 
+import restartcheck
 import scenelib
 from sandsph.analysis.basal_friction import tilt_ramp_friction
 
@@ -28,7 +31,9 @@ scene = scenelib.os.path.join(scenelib.HERE, "tilting_table.ini")
 rep = scenelib.Report("tilting-table")
 d, base_top = 0.0025, 0.0075
 tilt0, rate, tmax = 20.0, 40.0, 38.0
-out = scenelib.run(exe, scene)
+# the run writes checkpoints for the restart below (they change no result)
+CK = ["checkpoint.every_steps=15000", "checkpoint.keep=10"]
+out = scenelib.run(exe, scene, sets=CK)
 ts = scenelib.tilting_table_series(out, d, base_top)
 alpha, N, T, vx = ts["alpha"], ts["N"], ts["T"], ts["v_mean"]
 # the tilt applied (snapshot attribute) must be the ramp of the config
@@ -51,19 +56,13 @@ lim = math.degrees(math.atan(math.sqrt(3.0) * t / math.sqrt(3.0 + 4.0 * t * t)))
 rep.check(np.isfinite(fb) and n >= 5 and abs(fb - lim) < 0.5,
           "limit basal friction %.2f deg (%d sliding snapshots from alpha = %.2f) within 0.5 deg of %.2f"
           % (fb, n, onset, lim))
-# a restart in the middle of the ramp continues it: bit-identical end state
-import shutil  # noqa: E402
-ck = scenelib.run(exe, scene, sets=["checkpoint.every_steps=15000", "checkpoint.keep=10"])
-cont = ck + "-restart"
-shutil.copytree(ck, cont)
-first_ck = sorted(scenelib.glob.glob(scenelib.os.path.join(cont, "checkpoints", "ckpt_*.h5")))[0]
-scenelib.run(exe, scene, out=cont, extra=["--restart", first_ck],
-             sets=["checkpoint.every_steps=15000", "checkpoint.keep=10"])
-a, c = scenelib.load(scenelib.snapshots(out)[-1]), scenelib.load(scenelib.snapshots(cont)[-1])
-same = all(np.array_equal(a[k], c[k]) for k in ("position", "velocity", "stress"))
-rep.check(same and a["attrs"]["time"] == c["attrs"]["time"],
-          "restart from %s, in the middle of the ramp, ends bit-identical to the uninterrupted run"
-          % scenelib.os.path.basename(first_ck))
+# a restart in the middle of the ramp resumes it (tests/restartcheck.py):
+# every dataset of every snapshot and series.csv bit-identical
+cks = scenelib.glob.glob(scenelib.os.path.join(out, "checkpoints", "ckpt_*.h5"))
+mid = sorted(cks)[len(cks) // 2] if cks else out
+restartcheck.check(rep, "restart in the middle of the ramp", exe,
+                   ["run", scene] + [a for s in CK for a in ("--set", s)], out, mid)
+a = scenelib.load(scenelib.snapshots(out)[-1])
 # the turning gravity follows the push time, the same on every rank
 two = scenelib.run(exe, scene, ranks=2)
 b = scenelib.load(scenelib.snapshots(two)[-1])

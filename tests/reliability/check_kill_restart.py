@@ -16,14 +16,21 @@ fixed seed from strata so that every kind is covered on 1 and 2 ranks:
   rank    (2 ranks) one rank only, after a push checkpoint; mpiexec ends
           the other
   done    after the run completed: restart from the last step's checkpoint
-          (the state a kill between that checkpoint and the end leaves)
+          (the state a kill between that checkpoint and the end leaves),
+          into a fresh --output directory
 
-Everything is SIGKILLed (mpiexec and the ranks) unless noted; the restart
-(`--restart DIR`, the newest complete checkpoint) runs on 1 or 2 ranks
-(drawn). Expected failures now: geo and conv restarts differ in the
-push-start row of series.csv and in snap_00000 (defect 4; conv also
-re-runs 60 geostatic steps, defect 2), done loses the final snapshot
-(defect 3).
+Everything is SIGKILLed (mpiexec and the ranks) unless noted. A kill
+that misses its moment (the checkpoint never appeared, the hook left no
+.tmp, the run had ended or reached its end) three draws in a row fails
+the case. The restart (`--restart DIR`, the newest complete checkpoint,
+in the killed run's directory) runs on 1 or 2 ranks (drawn)
+through tests/restartcheck.py: no checkpoint is a failure (never a fresh
+rerun), and it must resume from that checkpoint (its log, the snapshots
+and series rows before it untouched, the snapshots after it rewritten by
+the restart) and end bit-identical. Expected failures when written (issue
+12): geo and conv restarts differ in the push-start row of series.csv and
+in snap_00000 (defect 4; conv also re-runs 60 geostatic steps, defect 2),
+done loses the final snapshot (defect 3).
 """
 import os
 import random
@@ -33,6 +40,7 @@ import time
 
 import isolated
 import rellib
+import restartcheck
 
 exe = sys.argv[1]
 SEED = int(os.environ.get("SANDSPH_SEED", "12"))
@@ -44,8 +52,11 @@ ARGS = ["--max-steps", "360"] + rellib.sets(
 GEO_END, LAST, EVERY = 1240, 1600, 40
 
 
+RUN = ["run", rellib.QUICK] + ARGS
+
+
 def cmd(out, ranks, extra=()):
-    return rellib.mpi([exe, "run", rellib.QUICK, "--output", out] + ARGS + list(extra), ranks)
+    return rellib.mpi([exe] + RUN + ["--output", out] + list(extra), ranks)
 
 
 def wait_for(p, cond, limit=60):
@@ -62,9 +73,11 @@ def ck_exists(d, step, tmp=False):
 
 
 def kill_run(kind, ranks, out):
-    """Starts the run, kills it at the moment of `kind`; returns a note."""
+    """Starts the run, kills it at the moment of `kind`; returns (a note,
+    whether the kill hit that moment: the moment was seen, or the hook's
+    .tmp is left, and the run died before its end)."""
     env = dict(rellib.ENV if ranks > 1 else rellib.FAST_ENV)
-    note = ""
+    note, seen = "", True
     if kind in ("hook", "last"):
         k = LAST // EVERY if kind == "last" else rng.randint(2, LAST // EVERY - 1)
         env["SANDSPH_FAULT_KILL_IN_CHECKPOINT"] = str(k)
@@ -73,17 +86,20 @@ def kill_run(kind, ranks, out):
                        stderr=subprocess.STDOUT, text=True, start_new_session=True)
     try:
         if kind in ("geo", "conv", "push", "rank"):
+            # a step takes ~0.1 ms here: >= 240 steps before the end, so a
+            # kill that a loaded machine delivers late still lands in the run
             step = {"geo": rng.randrange(EVERY, GEO_END, EVERY), "conv": GEO_END,
-                    "push": rng.randrange(GEO_END + EVERY, LAST, EVERY),
-                    "rank": rng.randrange(GEO_END + EVERY, LAST, EVERY)}[kind]
-            delay = 0.0 if kind == "conv" else rng.uniform(0.0, 0.02)
+                    "push": rng.randrange(GEO_END + EVERY, LAST - 5 * EVERY, EVERY),
+                    "rank": rng.randrange(GEO_END + EVERY, LAST - 5 * EVERY, EVERY)}[kind]
+            delay = 0.0 if kind == "conv" else rng.uniform(0.0, 0.005)
             seen = wait_for(p, lambda: ck_exists(out, step))
             time.sleep(delay)
             note = "%.1f ms after ckpt %d appeared%s" % (1e3 * delay, step, "" if seen else " (missed)")
-        elif kind == "tmp":
-            step = rng.randrange(EVERY, LAST, EVERY)
+        elif kind == "tmp":  # not the first: a restart needs a complete checkpoint
+            step = rng.randrange(2 * EVERY, LAST - 5 * EVERY, EVERY)
             seen = wait_for(p, lambda: ck_exists(out, step, tmp=True))
             note = "when ckpt %d.tmp appeared%s" % (step, "" if seen else " (missed)")
+        seen = seen and p.poll() is None  # still running when killed
         if kind == "rank":
             victims = rellib.ranks_of(p.pid)
             v = rng.choice(victims) if victims else p.pid
@@ -103,8 +119,11 @@ def kill_run(kind, ranks, out):
         p.wait()
         rellib.reap(p.pid)
     done = rellib.checkpoints(out)
-    return "%s; exit %s; newest complete checkpoint %s" % (
-        note, p.returncode, os.path.basename(done[-1]) if done else "none")
+    if kind in ("hook", "last"):
+        seen = ck_exists(out, k * EVERY, tmp=True)
+    hit = seen and p.returncode != 0 and not ck_exists(out, LAST)
+    return "%s; %s; newest complete checkpoint %s" % (
+        note, restartcheck.describe_exit(p.returncode), os.path.basename(done[-1]) if done else "none"), hit
 
 
 import subprocess  # noqa: E402
@@ -124,26 +143,26 @@ PLAN = [(k, 1) for k in ("geo", "conv", "push", "tmp", "hook", "last", "done")] 
 t_all = time.time()
 for kind, ranks in PLAN:
     restart_ranks = rng.choice((1, 2))
-    if kind == "done":
-        d = rellib.copy_run(ref, "done")
-        if ranks == 2:  # a complete 2-rank run, then the restart
+    label = "%s on %d rank(s)" % (kind, ranks)
+    if kind == "done":  # a completed run: restart from its last step's checkpoint, elsewhere
+        d = ref
+        if ranks == 2:
             d = rellib.tmpdir("done2")
             rellib.run(cmd(d, 2, ["--force"]), timeout=120)
-        note = "completed run, restart from its last checkpoint"
-        target = ["--restart", os.path.join(d, "checkpoints", "ckpt_%010d.h5" % LAST)]
-    else:
+        restartcheck.check(rep, label + " (completed run)", exe, RUN, ref,
+                           os.path.join(d, "checkpoints", "ckpt_%010d.h5" % LAST), ranks=restart_ranks,
+                           timeout=120)
+        continue
+    # a .tmp lives for milliseconds and a loaded machine may see a moment
+    # late: up to 3 draws to hit one, else the case fails
+    for attempt in range(3):
         d = rellib.tmpdir("kill")
-        note = kill_run(kind, ranks, d)
-        target = ["--restart", d]
-    if not rellib.checkpoints(d):  # killed before the first checkpoint: start again
-        target = ["--force"]
-    rr = rellib.run(cmd(d, restart_ranks, target), env=rellib.ENV if restart_ranks > 1 else rellib.FAST_ENV,
-                    timeout=120)
-    diff = rellib.compare_runs(ref, d) if rr.returncode == 0 else \
-        ["restart exit %d%s" % (rr.returncode, " (timed out)" if rr.timed_out else "")]
-    ok = rep.check(not diff, "%s on %d rank(s) (%s), restart on %d: identical to the uninterrupted run%s"
-                   % (kind, ranks, note, restart_ranks, "" if not diff else ": " + "; ".join(diff[:3])))
-    if not ok and rr.returncode != 0:
-        print(rr.text)
+        note, hit = kill_run(kind, ranks, d)
+        if hit:
+            break
+        print("kill-restart: %s: draw %d missed its moment (%s)" % (label, attempt + 1, note))
+    if not rep.check(hit, "%s: the kill hit its moment (%s)" % (label, note)):
+        continue
+    restartcheck.check(rep, label, exe, RUN, ref, d, ranks=restart_ranks, into="inplace", timeout=120)
 print("kill-restart: %d cases in %.0f s (seed %d)" % (len(PLAN), time.time() - t_all, SEED))
 rep.finish()

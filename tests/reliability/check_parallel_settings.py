@@ -5,8 +5,9 @@ that changes them must continue to the same result.
 shortening_quick, 1 500 push steps (geostatic.max_steps capped to keep it
 short), balance_interval 25 and 0 against the default 500, task_blocks
 and balance_trigger changed; every dataset of every snapshot and
-series.csv compared. Then a restart (from a checkpoint) with another
-balance_interval.
+series.csv compared. Then a restart from the reference's checkpoint
+(step 2500) with another balance_interval, into a fresh directory: it must
+resume there (tests/restartcheck.py) and end bit-identical.
 
 Fails now: balance_interval changes the result (every balance check
 forces a neighbour rebuild, simulation.c:simulation_step, so the rebuild
@@ -15,6 +16,7 @@ steps and with them the summation order depend on the interval).
 import sys
 
 import rellib
+import restartcheck
 
 exe = sys.argv[1]
 rep = rellib.Report("parallel-settings")
@@ -24,9 +26,9 @@ BASE = ["--max-steps", "1500", "--quiet"] + rellib.sets(
     "checkpoint.every_steps=2500")
 
 
-def run(extra, ranks=1, out=None, restart=False):
-    out = out or rellib.tmpdir("par")
-    args = ["run", SCENE, "--output", out] + (["--restart", out] if restart else ["--force"]) + BASE + extra
+def run(extra, ranks=1):
+    out = rellib.tmpdir("par")
+    args = ["run", SCENE, "--output", out, "--force"] + BASE + extra
     r = rellib.sandsph(exe, args, ranks=ranks, timeout=300)
     if r.returncode != 0:
         print(r.text)
@@ -46,12 +48,8 @@ for label, extra, ranks in [("balance_interval=25", rellib.sets("parallel.balanc
     rep.check(not diff, "%s: bit-identical to the defaults on 1 x 1%s"
               % (label, "" if not diff else ": " + "; ".join(diff[:2])))
 
-# a restart may change [parallel]: from the push-stage checkpoint at step 2500
-d = run([])
-cks = rellib.checkpoints(d)
-run(rellib.sets("parallel.balance_interval=25"), out=d, restart=True)
-diff = rellib.compare_runs(ref, d)
-rep.check(bool(cks) and not diff, "restart from %s with balance_interval=25: identical to the "
-          "uninterrupted run%s" % ([rellib.os.path.basename(c) for c in cks],
-                                   "" if not diff else ": " + "; ".join(diff[:2])))
+# a restart may change [parallel]: from the reference's push-stage
+# checkpoint at step 2500, into a fresh directory (tests/restartcheck.py)
+restartcheck.check(rep, "balance_interval=25 on restart", exe,
+                   ["run", SCENE] + BASE + rellib.sets("parallel.balance_interval=25"), ref, ref)
 rep.finish()

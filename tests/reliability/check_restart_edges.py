@@ -3,19 +3,21 @@ restarts from the checkpoints at the edges of the stages.
 
 One uninterrupted reference run of stable_wedge_quick (--max-steps 200,
 a checkpoint every 20 steps, all kept: the geostatic stage converges at
-step 1240, the run ends at step 1440). Then, each in a copy of it:
+step 1240, the run ends at step 1440). Then, each in a copy of it (2-4
+through tests/restartcheck.py: the restart from that checkpoint file must
+resume there, not rerun or do nothing, and end with every snapshot
+dataset and series.csv bit-identical to the reference):
 
-2.  only ckpt_0000001240.h5 (the converged geostatic step) kept, restart:
-    "geostatic converged after 1240 steps" and every snapshot dataset and
-    series.csv bit-identical to the reference. Fails now: the stage runs
-    on to step 1300 (the checkpoint is written before the convergence test
-    of its step, the restart skips that test).
-3.  restart from the checkpoint of the last step (1440): exit 0 and the
-    run directory identical to the reference. Fails now: the final
-    snapshot is deleted by output_resume and never rewritten.
-4.  restart from a geostatic-stage checkpoint (step 600): series.csv
-    identical. Fails now: the push-start row lacks the at-rest residual
-    (w_internal != 0, a_rms of the damped state).
+2.  restart from ckpt_0000001240.h5 (the converged geostatic step):
+    "geostatic converged after 1240 steps" and bit-identical. Fails now:
+    the stage runs on to step 1300 (the checkpoint is written before the
+    convergence test of its step, the restart skips that test).
+3.  restart from the checkpoint of the last step (1440): bit-identical.
+    Fails now: the final snapshot is deleted by output_resume and never
+    rewritten.
+4.  restart from a geostatic-stage checkpoint (step 600): bit-identical,
+    series.csv included. Fails now: the push-start row lacks the at-rest
+    residual (w_internal != 0, a_rms of the damped state).
 8.  a refused restart (a physics key changed) leaves the run directory
     untouched. Fails now: config.ini is overwritten with the rejected
     configuration.
@@ -29,6 +31,7 @@ import shutil
 import sys
 
 import rellib
+import restartcheck
 
 exe = sys.argv[1]
 rep = rellib.Report("restart-edges")
@@ -53,44 +56,30 @@ CONV = 1240 if conv and "after 1240 steps" in conv[0] else None
 LAST = max(steps)
 
 
-def restart_copy(step, keep_only=True, extra=()):
-    d = rellib.copy_run(ref, "edge%d" % step)
-    ck = os.path.join(d, "checkpoints")
-    name = "ckpt_%010d.h5" % step
-    if keep_only:
-        for f in os.listdir(ck):
-            if f != name:
-                os.unlink(os.path.join(ck, f))
-    r = run(["--restart", d] + list(extra))
-    print(rellib.tail(r.text, 1500))
-    return d, r
+def ckpt(step):
+    return os.path.join(ref, "checkpoints", "ckpt_%010d.h5" % step)
+
+
+def restart(step, what):
+    """A restart from ref's checkpoint of `step` in a copy of ref, through
+    the shared check (tests/restartcheck.py)."""
+    return restartcheck.check(rep, what, exe, ["run", rellib.QUICK] + ARGS, ref, ckpt(step), into="copy")
 
 
 # 2: the converged geostatic step
 if CONV is None or CONV not in steps:
     rep.check(False, "2: the reference converges at step 1240 with a checkpoint there (%s)" % conv)
 else:
-    d, r = restart_copy(CONV)
-    rep.check("geostatic converged after 1240 steps" in r.stdout,
-              "2: restart from ckpt %d (converged step): the stage ends at step 1240 (%s)"
-              % (CONV, [l[:60] for l in r.stdout.splitlines() if l.startswith("geostatic ")][:1]))
-    diff = rellib.compare_runs(ref, d) if r.returncode == 0 else ["exit %d" % r.returncode]
-    rep.check(not diff, "2: ... and the run is bit-identical to the reference%s"
-              % ("" if not diff else ": " + "; ".join(diff[:4])))
+    ok, r = restart(CONV, "2 (the converged geostatic step)")
+    rep.check(ok and "geostatic converged after 1240 steps" in r.stdout,
+              "2: ... and the resumed stage ends at step 1240 (%s)"
+              % [l[:60] for l in r.stdout.splitlines() if l.startswith("geostatic ")][:1])
 
 # 3: the last step
-d, r = restart_copy(LAST)
-diff = rellib.compare_runs(ref, d) if r.returncode == 0 else ["exit %d" % r.returncode]
-rep.check(r.returncode == 0 and not diff,
-          "3: restart from the checkpoint of the last step (%d): exit %d, run identical to the "
-          "reference%s" % (LAST, r.returncode, "" if not diff else ": " + "; ".join(diff[:4])))
+restart(LAST, "3 (the last step)")
 
 # 4: a geostatic-stage checkpoint
-d, r = restart_copy(600)
-diff = rellib.compare_runs(ref, d) if r.returncode == 0 else ["exit %d" % r.returncode]
-rep.check(r.returncode == 0 and not diff,
-          "4: restart from geostatic-stage ckpt 600: run and series.csv identical to the "
-          "reference%s" % ("" if not diff else ": " + "; ".join(diff[:4])))
+restart(600, "4 (a geostatic-stage checkpoint)")
 
 
 # 8: a refused restart leaves the directory alone

@@ -20,6 +20,7 @@ foreach t : [
     ['input-limits',        'check_input_limits.py',       180,  false],  # 10
     ['mutations',           'check_mutations.py',          300,  false],  # 1 10 (seeded mutants)
     ['shm',                 'check_shm.py',                120,  false],  # 11 (regression)
+    ['restart-mutants',     'check_restart_mutants.py',    180,  false],  # issue 24: the restart check fails mutants
   ]
   test('reliability-' + t[0], python3, args: [files(t[1]), sandsph_exe],
        env: test_env, suite: 'reliability', timeout: t[2], is_parallel: not t[3])

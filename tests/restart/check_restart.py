@@ -4,15 +4,17 @@ A. SIGKILL half-way through writing a checkpoint: the previous checkpoint
    is the newest valid one, restarts, and the run ends bit-identical to an
    uninterrupted run.
 B. SIGTERM: the run checkpoints at the next step and exits 0; restarted on
-   2 ranks it ends bit-identical to the uninterrupted 1-rank run.
+   2 ranks it resumes from that checkpoint and ends with every snapshot and
+   series.csv bit-identical to the uninterrupted 1-rank run
+   (tests/restartcheck.py).
 C. A run driven unstable (cfl far too large): exit code 1, a message with
    the step, the particle and the reason; its last checkpoint restarts
    (with a sane cfl).
-C2. The same on 2 ranks: every rank stops, none hangs.
+C2. The same on 2 ranks: every rank stops (exit 1), none hangs.
 E. An output directory that already holds a run is refused (exit 2).
-D. The disk fills up (a 1 MiB tmpfs): the run stops with a non-zero exit
-   code and a message; no snapshot or checkpoint under a final name is
-   half-written; the newest checkpoint restarts elsewhere.
+D. The disk fills up (a 1 MiB tmpfs): the run stops with exit code 1 (a
+   signal death fails) and a message; no snapshot or checkpoint under a
+   final name is half-written; the newest checkpoint restarts elsewhere.
 """
 import os
 import shutil
@@ -28,6 +30,8 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "physics"))
+import exits  # noqa: E402  (tests/)
+import restartcheck  # noqa: E402  (tests/)
 import scenelib  # noqa: E402
 
 exe = sys.argv[1]
@@ -100,11 +104,7 @@ rep.check(p.returncode == 0 and "writing a checkpoint and stopping" in out,
           "B: SIGTERM -> checkpoint and exit 0 (exit %d)" % p.returncode)
 ref2 = tempfile.mkdtemp(prefix="sandsph-ref2-")
 sandsph(["--output", ref2, "--force"] + SLOW, check=True)
-r = sandsph(["--restart", d] + SLOW, ranks=2)
-print(r.stdout)
-diff = same(final_state(ref2), final_state(d)) if r.returncode == 0 else ["(restart failed)"]
-rep.check(not diff, "B: restarted on 2 ranks, final state bit-identical to the uninterrupted "
-          "1-rank run%s" % ("" if not diff else ": " + ", ".join(diff)))
+restartcheck.check(rep, "B", exe, ["run", scene] + SLOW, ref2, d, ranks=2, into="inplace")
 
 # C: unstable on purpose
 d = tempfile.mkdtemp(prefix="sandsph-unstable-")
@@ -124,9 +124,10 @@ d = tempfile.mkdtemp(prefix="sandsph-unstable2-")
 t0 = time.time()
 r = sandsph(["--output", d, "--force", "--set", "time.cfl=1.8", "--set", "geostatic.enabled=false"] + COMMON,
             ranks=2)
-rep.check(r.returncode != 0 and "numerical blow-up at step" in r.stdout and time.time() - t0 < 60,
-          "C2: on 2 ranks the blow-up stops all ranks (exit %d after %.1f s) with the message"
-          % (r.returncode, time.time() - t0))
+ok, why = exits.expect_exit(r.returncode, exits.FAILED_RUN, r.stdout)
+rep.check(ok and "numerical blow-up at step" in r.stdout and time.time() - t0 < 60,
+          "C2: on 2 ranks the blow-up stops all ranks (%s, after %.1f s) with the message"
+          % (why, time.time() - t0))
 
 # E: an output directory that holds a run is refused without --force/--restart
 r = sandsph(["--output", ref] + COMMON)
@@ -145,8 +146,10 @@ else:
         r = sandsph(["--output", d, "--set", "checkpoint.every_steps=300", "--set", "run.max_steps=100000",
                      "--set", "output.snapshot_time=0.002"])
         print(r.stdout[-1500:])
-        rep.check(r.returncode != 0 and ("No space" in r.stdout or "disk full" in r.stdout or "failed" in r.stdout),
-                  "D: disk full stops the run with exit %d and a message" % r.returncode)
+        # exit status 1 (docs/output.md), not a crash (tests/exits.py)
+        ok, why = exits.expect_exit(r.returncode, exits.FAILED_RUN, r.stdout)
+        rep.check(ok and ("No space" in r.stdout or "disk full" in r.stdout or "failed" in r.stdout),
+                  "D: disk full stops the run with exit 1 and a message (%s)" % why)
         bad = []
         for root, _, files in os.walk(d):
             for f in files:
@@ -161,7 +164,8 @@ else:
         copy = tempfile.mkdtemp(prefix="sandsph-full-copy-")
         shutil.copytree(d, copy, dirs_exist_ok=True)
         r2 = sandsph(["--restart", copy, "--max-steps", "20"] + COMMON[2:])
-        rep.check(r2.returncode == 0, "D: the newest checkpoint restarts on a disk with space")
+        rep.check(r2.returncode == 0 and "restarted from" in r2.stdout,
+                  "D: the newest checkpoint restarts on a disk with space (%s)" % restartcheck.describe_exit(r2.returncode))
     finally:
         subprocess.run(["umount", mnt])
 rep.finish()

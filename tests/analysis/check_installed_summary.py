@@ -21,6 +21,7 @@ import sys
 import tempfile
 
 import exits  # tests/: the exit codes, a crash told apart
+import isolated  # tests/: a private Open MPI session directory per launch
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "physics"))
 import scenelib  # noqa: E402
@@ -30,7 +31,7 @@ rep = scenelib.Report("installed-summary")
 SRC = scenelib.ROOT
 tmp = tempfile.mkdtemp(prefix="sandsph-install-")
 try:
-    r = subprocess.run(["meson", "install", "-C", build, "--destdir", tmp, "--no-rebuild", "--quiet"],
+    r = isolated.run(["meson", "install", "-C", build, "--destdir", tmp, "--no-rebuild", "--quiet"],
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     inst = [os.path.join(d, f) for d, _, fs in os.walk(tmp) for f in fs if f == "sandsph"]
     rep.check(r.returncode == 0 and len(inst) == 1, "meson install --destdir: %s (%s)"
@@ -48,13 +49,13 @@ try:
                        out=os.path.join(tmp, "run"))
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "SANDSPH_TOOLS_DIR")}
     env["PYTHONDONTWRITEBYTECODE"] = "1"
-    a = subprocess.run([binary, "analyze", run], cwd="/", env=env, stdout=subprocess.PIPE,
+    a = isolated.run([binary, "analyze", run], cwd="/", env=env, stdout=subprocess.PIPE,
                        stderr=subprocess.STDOUT, text=True)
     ok, how = exits.expect_exit(a.returncode, 0, a.stdout)
     rep.check(ok and "stable_wedge_quick" in a.stdout and "slope alpha" in a.stdout,
               "the installed binary prints the summary (%s): %r" % (how, a.stdout[:80]))
     # which package the installed tools import: the one beside them
-    probe = subprocess.run(["/usr/bin/python3", "-c", "import sys; sys.path.insert(0, %r); "
+    probe = isolated.run(["/usr/bin/python3", "-c", "import sys; sys.path.insert(0, %r); "
                             "import _find_package, sandsph; print(sandsph.__file__)"
                             % os.path.join(share, "tools")], cwd="/", env=env,
                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
@@ -63,7 +64,7 @@ try:
               "the installed tools import the installed package: %s" % got)
     moved = share + ".moved"
     shutil.move(share, moved)
-    a = subprocess.run([binary, "analyze", run], cwd="/", env=env, stdout=subprocess.PIPE,
+    a = isolated.run([binary, "analyze", run], cwd="/", env=env, stdout=subprocess.PIPE,
                        stderr=subprocess.STDOUT, text=True)
     rep.check("no summary" in a.stdout and share in a.stdout.replace("/bin/../", "/")
               and "slope alpha" not in a.stdout,

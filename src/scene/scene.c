@@ -1,5 +1,5 @@
 /* Particles of a scene: soil on a lattice inside the regions, walls as
- * lattice boxes, layered segments or filled polygons. Every rank builds
+ * lattice boxes, layered segments, filled polygons or discs. Every rank builds
  * the same global list in the same order (so global ids do not depend on
  * the rank count) and keeps the particles of its own columns. */
 #include "sandsph/scene/scene.h"
@@ -105,7 +105,7 @@ void scene_build(struct sph_sim *s, int *nerrors) {
         cand[n++] = (struct candidate){x, y, sph_kind_soil, rc->material_id, marker};
       }
     }
-  /* placed walls (segments) push soil out of the slab they occupy */
+  /* placed walls (segments, polygons, circles) push soil out of what they occupy */
   for (int w = 0; w < c->nwalls; w++) {
     const struct sph_wall_config *wc = &c->walls[w];
     const struct wall_shape *sh = wall_shape_of(wc->shape);

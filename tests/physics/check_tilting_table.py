@@ -10,7 +10,7 @@ Drucker-Prager match with psi = 0: sigma_zz goes to the in-plane mean,
 so tan(phi_b) = alpha_phi / sqrt(2) = sqrt(3) tan(phi) / sqrt(3 + 4 tan^2
 phi) = 26.87 deg (measured: 26.87). The no-slip Adami base has no
 friction of its own: the layer fails in the soil next to it. With the
-Table 1 cohesion (10 Pa) the limit rises by about c/N (docs/results.md).
+Table 1 cohesion (10 Pa) the limit rises by c_b/N, c_b = k/sqrt(2) (check_tilting_table_cohesion.py).
 The paper's 0.79 phi = 25.3 deg is not what this boundary gives.
 A restart from a checkpoint in the middle of the ramp, into a fresh
 directory, must resume there and end with every dataset of every snapshot

@@ -321,7 +321,7 @@ int main(int argc, char **argv) {
     output_set_provenance(out, prov);
   }
   if (restart) {
-    if (output_resume(out, from_dir, sim.snapshots_written, sim.total_steps, sim.series_rows)) {
+    if (output_resume(out, from_dir, sim.cadence.snapshots_written, sim.total_steps, sim.cadence.series_rows)) {
       output_close(out);
       simulation_free(&sim);
       MPI_Finalize();

@@ -19,13 +19,13 @@ static void control_local(const struct sph_sim *s, struct sph_control_flags *f) 
   double now = MPI_Wtime();
   *f = (struct sph_control_flags){.signal = signal_received != 0};
   if (s->rank == 0) {
-    f->wall_limit = c->max_wall_time > 0 && now - s->wall_start >= c->max_wall_time;
-    f->ckpt_wall_due = c->ckpt_wall > 0 && now - s->wall_last_ckpt >= c->ckpt_wall;
-    f->snap_wall_due = c->snapshot_wall > 0 && now - s->wall_last_snap >= c->snapshot_wall;
+    f->wall_limit = c->max_wall_time > 0 && now - s->cadence.wall_start >= c->max_wall_time;
+    f->ckpt_wall_due = c->ckpt_wall > 0 && now - s->cadence.wall_last_ckpt >= c->ckpt_wall;
+    f->snap_wall_due = c->snapshot_wall > 0 && now - s->cadence.wall_last_snap >= c->snapshot_wall;
   }
 }
 
-void control_attach(struct sph_sim *s) { s->control_sample = control_local; }
+void control_attach(struct sph_sim *s) { s->ctl.sample = control_local; }
 
 static void on_signal(int sig) { signal_received = sig; }
 
@@ -45,21 +45,21 @@ void control_install_signal_handlers(void) {
  * ranks (rank 0's clock, any rank's signal) at every step. */
 static void control_flags(struct sph_sim *s) {
   struct sph_control_flags f;
-  if (s->control_step == s->total_steps && s->total_steps > 0) {
-    f = s->control; /* reduced with the step */
+  if (s->ctl.step == s->total_steps && s->total_steps > 0) {
+    f = s->ctl.flags; /* reduced with the step */
   } else {
     control_local(s, &f);
     MPI_Allreduce(MPI_IN_PLACE, &f, (int)(sizeof f / sizeof(double)), MPI_DOUBLE, MPI_MAX,
                   s->comm);
   }
   if (f.signal > 0 || f.wall_limit > 0) {
-    if (!s->stop_requested)
+    if (!s->ctl.stop_requested)
       sph_message("%s: writing a checkpoint and stopping at step %ld",
                   f.signal > 0 ? "signal received" : "run.max_wall_time reached", s->total_steps);
-    s->stop_requested = 1;
+    s->ctl.stop_requested = 1;
   }
-  s->ckpt_due = f.ckpt_wall_due > 0;
-  s->snap_wall_due = f.snap_wall_due > 0;
+  s->cadence.ckpt_due = f.ckpt_wall_due > 0;
+  s->cadence.snap_wall_due = f.snap_wall_due > 0;
 }
 
 void control_cadence_advance(double *next, double x, double slack, double interval) {
@@ -73,22 +73,22 @@ void control_after_step(struct sph_sim *s, struct sph_output *out) {
   const struct sph_config *c = &s->cfg;
   control_flags(s);
   if (!out) return;
-  int due = s->stop_requested || s->ckpt_due ||
-            (c->ckpt_steps > 0 && s->total_steps - s->last_ckpt_step >= c->ckpt_steps) ||
-            (c->ckpt_time > 0 && s->stage == sph_stage_push && s->time >= s->next_ckpt_time);
+  int due = s->ctl.stop_requested || s->cadence.ckpt_due ||
+            (c->ckpt_steps > 0 && s->total_steps - s->cadence.last_ckpt_step >= c->ckpt_steps) ||
+            (c->ckpt_time > 0 && s->stage == sph_stage_push && s->time >= s->cadence.next_ckpt_time);
   if (!due) return;
-  if (c->ckpt_time > 0) control_cadence_advance(&s->next_ckpt_time, s->time, 0.0, c->ckpt_time);
+  if (c->ckpt_time > 0) control_cadence_advance(&s->cadence.next_ckpt_time, s->time, 0.0, c->ckpt_time);
   double t0 = MPI_Wtime();
-  s->series_rows = output_series_rows(out);
+  s->cadence.series_rows = output_series_rows(out);
   if (checkpoint_write(s, output_dir(out), output_config_text(out))) { /* every rank knows */
     char why[SPH_PATH_MAX + 160];
     snprintf(why, sizeof why, "stopping at step %ld: the checkpoint could not be written; the "
              "previous checkpoint in %s/checkpoints is intact", s->total_steps, output_dir(out));
     sph_fail_all(s->rank == 0 ? why : NULL);
   }
-  s->t_output += MPI_Wtime() - t0;
-  s->t_ckpt += MPI_Wtime() - t0;
-  s->n_ckpt++;
-  s->wall_last_ckpt = MPI_Wtime();
+  s->timers.output += MPI_Wtime() - t0;
+  s->timers.ckpt += MPI_Wtime() - t0;
+  s->timers.n_ckpt++;
+  s->cadence.wall_last_ckpt = MPI_Wtime();
 }
 

@@ -86,7 +86,7 @@ int stage_run(struct sph_sim *s, struct sph_output *out, const struct stage_ops 
     check_blow_up(s, &lim);
     if (st->after_step) st->after_step(s, out, st->ctx);
     control_after_step(s, out);
-    if (s->stop_requested) return -1;
+    if (s->ctl.stop_requested) return -1;
     progress_report(&pr, st->name, s->total_steps, s->time, s->shortening, s->dt,
                     st->fraction ? st->fraction(s, st->ctx) : -1.0, 0);
   }

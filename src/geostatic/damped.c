@@ -93,7 +93,7 @@ int geostatic_run(struct sph_sim *s, struct sph_output *out) {
     int n = snprintf(why, sizeof why, "geostatic stage NOT converged (max_steps = %ld reached) %s; "
                      "[geostatic] on_not_converged = stop", c->geo_max_steps, what);
     if (out) {
-      s->stop_requested = 1;
+      s->ctl.stop_requested = 1;
       control_after_step(s, out); /* collective: the checkpoint of this step */
       snprintf(why + n, sizeof why - n, ": a checkpoint of step %ld is in %s/checkpoints; "
                "continue the relaxation with a larger [geostatic] max_steps and --restart %s",

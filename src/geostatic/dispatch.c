@@ -52,7 +52,7 @@ int geostatic_start(struct sph_sim *s, struct sph_output *out) {
   }
   /* stopped inside (damped: unconverged; any method: in its settle),
    * checkpointed: no report */
-  if (s->stop_requested && (s->settling || !ok)) return 0;
+  if (s->ctl.stop_requested && (s->settling || !ok)) return 0;
   geostatic_residual(s, &r->a_rms, &r->a_max);
   r->wall = MPI_Wtime() - t0;
   const double g = c->gravity > 0 ? c->gravity : 1.0;

@@ -57,14 +57,14 @@ static void state_pack(const struct sph_sim *s, double *v) {
   v[C_DAMPING] = s->damping;
   v[C_SHORTENING] = s->shortening;
   v[C_REBUILDS] = (double)s->rebuilds;
-  v[C_REBALANCES] = (double)s->rebalances;
+  v[C_REBALANCES] = (double)s->par.rebalances;
   v[C_MIGRATED] = 0;
-  v[C_NEXT_SH] = s->next_snap_shortening;
-  v[C_NEXT_T] = s->next_snap_time;
-  v[C_NSNAP] = s->snapshots_written;
-  v[C_NEXT_CKPT_T] = s->next_ckpt_time;
+  v[C_NEXT_SH] = s->cadence.next_snap_shortening;
+  v[C_NEXT_T] = s->cadence.next_snap_time;
+  v[C_NSNAP] = s->cadence.snapshots_written;
+  v[C_NEXT_CKPT_T] = s->cadence.next_ckpt_time;
   v[C_NRANKS] = s->nranks;
-  v[C_SERIES_ROWS] = (double)s->series_rows;
+  v[C_SERIES_ROWS] = (double)s->cadence.series_rows;
   v[C_SETTLING] = s->settling;
 }
 
@@ -79,13 +79,13 @@ static void state_unpack(struct sph_sim *s, const double *v) {
   s->damping = v[C_DAMPING];
   s->shortening = v[C_SHORTENING];
   s->rebuilds = (long)v[C_REBUILDS];
-  s->rebalances = (long)v[C_REBALANCES];
-  s->next_snap_shortening = v[C_NEXT_SH];
-  s->next_snap_time = v[C_NEXT_T];
-  s->snapshots_written = (int)v[C_NSNAP];
-  s->next_ckpt_time = v[C_NEXT_CKPT_T];
-  s->last_ckpt_step = s->total_steps;
-  s->series_rows = (long)v[C_SERIES_ROWS]; /* -1: a checkpoint from before it was kept */
+  s->par.rebalances = (long)v[C_REBALANCES];
+  s->cadence.next_snap_shortening = v[C_NEXT_SH];
+  s->cadence.next_snap_time = v[C_NEXT_T];
+  s->cadence.snapshots_written = (int)v[C_NSNAP];
+  s->cadence.next_ckpt_time = v[C_NEXT_CKPT_T];
+  s->cadence.last_ckpt_step = s->total_steps;
+  s->cadence.series_rows = (long)v[C_SERIES_ROWS]; /* -1: a checkpoint from before it was kept */
   s->settling = v[C_SETTLING] > 0;         /* -1 (older files): not in a settle */
 }
 
@@ -255,7 +255,7 @@ int checkpoint_write(struct sph_sim *s, const char *run_dir, const char *config_
   }
   MPI_Bcast(&all_ok, 1, MPI_INT, 0, s->comm);
   if (all_ok) {
-    s->last_ckpt_step = s->total_steps;
+    s->cadence.last_ckpt_step = s->total_steps;
     sph_message("checkpoint %s (step %ld, %lld particles)", path, s->total_steps, total);
   }
   return !all_ok;
@@ -489,9 +489,9 @@ int checkpoint_read(struct sph_sim *s, const char *path) {
   double *cost = sph_calloc(ncx, sizeof(double));
   for (size_t i = 0; i < p->n; i++) cost[grid_column_of(&s->grid, p->xr[0][i])] += 1.0;
   MPI_Allreduce(MPI_IN_PLACE, cost, ncx, MPI_DOUBLE, MPI_SUM, s->comm);
-  decomposition_split(cost, ncx, s->nranks, s->col_bounds);
+  decomposition_split(cost, ncx, s->nranks, s->par.col_bounds);
   free(cost);
-  grid_set_columns(&s->grid, s->col_bounds[s->rank], s->col_bounds[s->rank + 1]);
+  grid_set_columns(&s->grid, s->par.col_bounds[s->rank], s->par.col_bounds[s->rank + 1]);
   long rebuilds = s->rebuilds;
   halo_rebuild_from(s, 1);
   s->rebuilds = rebuilds;

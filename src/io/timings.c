@@ -13,10 +13,10 @@
  * rebuilds, migration and re-splits. */
 void timings_write(struct sph_sim *s, struct sph_output *out, double wall, double pps,
                    long migrated) {
-  double t[3] = {s->t_halo, s->t_compute, s->t_rebuild}, tmax[3], tsum[3];
+  double t[3] = {s->timers.halo, s->timers.compute, s->timers.rebuild}, tmax[3], tsum[3];
   MPI_Allreduce(t, tmax, 3, MPI_DOUBLE, MPI_MAX, s->comm);
   MPI_Allreduce(t, tsum, 3, MPI_DOUBLE, MPI_SUM, s->comm);
-  double bytes = s->halo.bytes_sent, bytes_sum;
+  double bytes = s->par.halo.bytes_sent, bytes_sum;
   MPI_Allreduce(&bytes, &bytes_sum, 1, MPI_DOUBLE, MPI_SUM, s->comm);
   double imb = s->nranks > 1 ? decomposition_imbalance(s) : 0.0;
   if (s->rank != 0) return;
@@ -38,9 +38,9 @@ void timings_write(struct sph_sim *s, struct sph_output *out, double wall, doubl
              "  \"checkpoints\": %ld,\n  \"checkpoint_s\": %.6g\n}\n",
           s->nranks, omp_get_max_threads(), (long long)(s->n_soil_global + s->n_wall_global),
           s->step, wall, pps, tmax[0], tsum[0] / s->nranks, tmax[1], tsum[1] / s->nranks,
-          tmax[2], s->rebuilds, migrated, s->rebalances, imb,
-          s->step > 0 ? bytes_sum / s->step : 0.0, (long)output_snapshot_count(out), s->t_snap,
-          s->n_ckpt, s->t_ckpt);
+          tmax[2], s->rebuilds, migrated, s->par.rebalances, imb,
+          s->step > 0 ? bytes_sum / s->step : 0.0, (long)output_snapshot_count(out), s->timers.snap,
+          s->timers.n_ckpt, s->timers.ckpt);
   fclose(f);
 }
 

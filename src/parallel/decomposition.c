@@ -49,7 +49,7 @@ static double imbalance_of(const struct sph_sim *s, const double *cost) {
   double total = 0.0, worst = 0.0;
   for (int r = 0; r < s->nranks; r++) {
     double sum = 0.0;
-    for (int c = s->col_bounds[r]; c < s->col_bounds[r + 1]; c++) sum += cost[c];
+    for (int c = s->par.col_bounds[r]; c < s->par.col_bounds[r + 1]; c++) sum += cost[c];
     total += sum;
     if (sum > worst) worst = sum;
   }
@@ -71,15 +71,15 @@ int decomposition_balance(struct sph_sim *s, double trigger) {
   int ncx = s->grid.ncx;
   double *cost = sph_malloc(ncx * sizeof(double));
   column_costs(s, cost);
-  s->imbalance = imbalance_of(s, cost);
+  s->par.imbalance = imbalance_of(s, cost);
   int changed = 0;
-  if (s->imbalance > trigger) {
+  if (s->par.imbalance > trigger) {
     int *old = sph_malloc((s->nranks + 1) * sizeof(int));
-    memcpy(old, s->col_bounds, (s->nranks + 1) * sizeof(int));
-    decomposition_split(cost, ncx, s->nranks, s->col_bounds);
-    changed = memcmp(old, s->col_bounds, (s->nranks + 1) * sizeof(int)) != 0;
+    memcpy(old, s->par.col_bounds, (s->nranks + 1) * sizeof(int));
+    decomposition_split(cost, ncx, s->nranks, s->par.col_bounds);
+    changed = memcmp(old, s->par.col_bounds, (s->nranks + 1) * sizeof(int)) != 0;
     free(old);
-    if (changed) grid_set_columns(&s->grid, s->col_bounds[s->rank], s->col_bounds[s->rank + 1]);
+    if (changed) grid_set_columns(&s->grid, s->par.col_bounds[s->rank], s->par.col_bounds[s->rank + 1]);
   }
   free(cost);
   return changed;

@@ -61,8 +61,8 @@ void diagnostics_compute(struct sph_sim *s, struct sph_diagnostics *d) {
     counts = sph_malloc(s->nranks * sizeof(int));
     displs = sph_malloc(s->nranks * sizeof(int));
     for (int r = 0; r < s->nranks; r++) {
-      counts[r] = (s->col_bounds[r + 1] - s->col_bounds[r]) * Q_N;
-      displs[r] = s->col_bounds[r] * Q_N;
+      counts[r] = (s->par.col_bounds[r + 1] - s->par.col_bounds[r]) * Q_N;
+      displs[r] = s->par.col_bounds[r] * Q_N;
     }
     all = sph_malloc(((size_t)g->ncx * Q_N + 1) * sizeof(double));
   }

@@ -55,7 +55,7 @@ static int owner_of_column(const struct sph_sim *s, int col) {
   int lo = 0, hi = s->nranks - 1;
   while (lo < hi) {
     int mid = (lo + hi + 1) / 2;
-    if (s->col_bounds[mid] <= col) lo = mid; else hi = mid - 1;
+    if (s->par.col_bounds[mid] <= col) lo = mid; else hi = mid - 1;
   }
   return lo;
 }
@@ -113,7 +113,7 @@ static void migrate(struct sph_sim *s) {
   MPI_Alltoallv(sbuf, scount, sdisp, MPI_DOUBLE, rbuf, rcount, rdisp, MPI_DOUBLE,
                 s->comm);
   for (int k = 0; k < rdisp[nr] / rs; k++) unpack_record(p, rbuf + (size_t)k * rs);
-  s->migrated += rdisp[nr] / rs;
+  s->par.migrated += rdisp[nr] / rs;
   free(scount); free(rcount); free(sdisp); free(rdisp); free(dest);
   free(sbuf); free(rbuf); free(fill);
 }
@@ -123,7 +123,7 @@ void halo_rebuild(struct sph_sim *s) { halo_rebuild_from(s, 0); }
 void halo_rebuild_from(struct sph_sim *s, int keep_reference) {
   struct sph_particles *p = &s->p;
   struct sph_grid *g = &s->grid;
-  struct sph_halo *h = &s->halo;
+  struct sph_halo *h = &s->par.halo;
   /* 1. drop ghosts */
   size_t keep = 0;
   for (size_t i = 0; i < p->n; i++)
@@ -289,7 +289,7 @@ static void unpack_fields(struct sph_particles *p, int fields, size_t b,
  * two, interior work proceeds. */
 void halo_post(struct sph_sim *s, int fields) {
   struct sph_particles *p = &s->p;
-  struct sph_halo *h = &s->halo;
+  struct sph_halo *h = &s->par.halo;
   const enum sph_field *list;
   const int per = field_list(fields, &list);
   h->nreq = 0;
@@ -310,7 +310,7 @@ void halo_post(struct sph_sim *s, int fields) {
 
 void halo_wait(struct sph_sim *s, int fields) {
   struct sph_particles *p = &s->p;
-  struct sph_halo *h = &s->halo;
+  struct sph_halo *h = &s->par.halo;
   MPI_Waitall(h->nreq, h->req, MPI_STATUSES_IGNORE);
   h->nreq = 0;
   for (int side = 0; side < 2; side++) {

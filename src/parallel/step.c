@@ -24,22 +24,22 @@ void step_init(struct sph_sim *s) {
    * by omp_get_thread_num would collide). Nested parallelism is off by
    * default, but OMP_MAX_ACTIVE_LEVELS / OMP_NESTED can turn it on. */
   omp_set_max_active_levels(1);
-  s->task_flags = sph_calloc(2 * ((size_t)s->grid.ncx + 2), sizeof *s->task_flags);
-  s->task_epoch = 0;
-  s->task_cols = sph_calloc((size_t)s->grid.ncx + 2, sizeof *s->task_cols);
-  s->task_maxima = sph_calloc((size_t)s->grid.ncx + 1, sizeof *s->task_maxima);
-  s->task_bad = sph_calloc((size_t)s->grid.ncx + 1, sizeof *s->task_bad);
+  s->par.task_flags = sph_calloc(2 * ((size_t)s->grid.ncx + 2), sizeof *s->par.task_flags);
+  s->par.task_epoch = 0;
+  s->par.task_cols = sph_calloc((size_t)s->grid.ncx + 2, sizeof *s->par.task_cols);
+  s->par.task_maxima = sph_calloc((size_t)s->grid.ncx + 1, sizeof *s->par.task_maxima);
+  s->par.task_bad = sph_calloc((size_t)s->grid.ncx + 1, sizeof *s->par.task_bad);
 }
 
 void step_free(struct sph_sim *s) {
-  free(s->task_flags);
-  free(s->task_cols);
-  s->task_cols = NULL;
-  free(s->task_maxima);
-  free(s->task_bad);
-  s->task_flags = NULL;
-  s->task_maxima = NULL;
-  s->task_bad = NULL;
+  free(s->par.task_flags);
+  free(s->par.task_cols);
+  s->par.task_cols = NULL;
+  free(s->par.task_maxima);
+  free(s->par.task_bad);
+  s->par.task_flags = NULL;
+  s->par.task_maxima = NULL;
+  s->par.task_bad = NULL;
   nlist_free(&s->nlist);
   sph_rates_free(s);
 }
@@ -126,7 +126,7 @@ static void block_bounds(struct sph_sim *s, int nb) {
   const int ncol = g->col_hi - g->col_lo;
   const size_t base = g->cell_start[g->ncy];
   const size_t total = g->cell_start[(size_t)(ncol + 1) * g->ncy] - base;
-  int *c = s->task_cols;
+  int *c = s->par.task_cols;
   c[0] = 0;
   c[nb] = ncol;
   for (int k = 1; k < nb; k++) {
@@ -146,8 +146,8 @@ static void block_bounds(struct sph_sim *s, int nb) {
 /* Particle range of block k (owned cell columns task_cols[k] .. [k+1]). */
 static void block_range(const struct sph_sim *s, int k, size_t *b, size_t *e) {
   const struct sph_grid *g = &s->grid;
-  *b = g->cell_start[(size_t)(s->task_cols[k] + 1) * g->ncy];
-  *e = g->cell_start[(size_t)(s->task_cols[k + 1] + 1) * g->ncy];
+  *b = g->cell_start[(size_t)(s->par.task_cols[k] + 1) * g->ncy];
+  *e = g->cell_start[(size_t)(s->par.task_cols[k + 1] + 1) * g->ncy];
 }
 
 static int task_block_count(const struct sph_sim *s) {
@@ -218,9 +218,9 @@ void step_advance(struct sph_sim *s) {
   struct sph_particles *p = &s->p;
   const int nb = task_block_count(s);
   /* SANDSPH_NO_TASKS=1 starts MPI FUNNELED (app/main.c): the passes in sequence */
-  const int owned_blocks = s->mpi_thread_level >= MPI_THREAD_SERIALIZED;
-  double (*mx)[4] = s->task_maxima;
-  size_t *bad = s->task_bad;
+  const int owned_blocks = s->par.mpi_thread_level >= MPI_THREAD_SERIALIZED;
+  double (*mx)[4] = s->par.task_maxima;
+  size_t *bad = s->par.task_bad;
   double t_halo = 0.0;
   double t0 = MPI_Wtime();
   s->dt = timestep_compute(s);
@@ -247,9 +247,9 @@ void step_advance(struct sph_sim *s) {
   halo_post(s, halo_state);
   t_halo += MPI_Wtime() - t0;
   block_bounds(s, nb);
-  const long ep = ++s->task_epoch;
-  const int has_halo = s->halo.nb_rank[0] >= 0 || s->halo.nb_rank[1] >= 0;
-  long *f_ext = s->task_flags, *f_rates = f_ext + nb, *f_state = f_rates + nb,
+  const long ep = ++s->par.task_epoch;
+  const int has_halo = s->par.halo.nb_rank[0] >= 0 || s->par.halo.nb_rank[1] >= 0;
+  long *f_ext = s->par.task_flags, *f_rates = f_ext + nb, *f_state = f_rates + nb,
        *f_walls = f_state + 1;
 #pragma omp parallel
   {
@@ -290,7 +290,7 @@ void step_advance(struct sph_sim *s) {
         double tw = MPI_Wtime();
         if (has_halo) halo_wait(s, halo_walls);
         t_halo += MPI_Wtime() - tw;
-        const struct sph_halo *h = &s->halo;
+        const struct sph_halo *h = &s->par.halo;
         artificial_stress_compute(s, h->recv_begin[0], h->recv_end[0]);
         artificial_stress_compute(s, h->recv_begin[1], h->recv_end[1]);
         sph_rates_prepare(s, h->recv_begin[0], h->recv_end[0]);
@@ -336,16 +336,16 @@ void step_advance(struct sph_sim *s) {
   } red = {.disp2 = m[0], .v2 = m[1], .a2 = m[2], .disp2_moved = m[3],
            .failed = s->failure[0] != 0};
   _Static_assert(sizeof red % sizeof(double) == 0, "the reduction is doubles only");
-  if (s->control_sample) s->control_sample(s, &red.flags);
+  if (s->ctl.sample) s->ctl.sample(s, &red.flags);
   MPI_Allreduce(MPI_IN_PLACE, &red, (int)(sizeof red / sizeof(double)), MPI_DOUBLE, MPI_MAX,
                 s->comm);
   if (red.failed > 0) sph_fail_all(s->failure[0] ? s->failure : NULL);
   m[0] = red.disp2, m[1] = red.v2, m[2] = red.a2;
-  s->control = red.flags;
+  s->ctl.flags = red.flags;
   /* the neighbour lists stay valid while every particle, the walls at
    * their new positions included, is within skin/2 of xr */
   if (!(2.0 * sqrt(red.disp2_moved) < s->skin)) s->nlist.valid = 0;
-  s->control_step = s->total_steps + 1;
+  s->ctl.step = s->total_steps + 1;
   s->v_max = sqrt(m[1]);
   s->a_max = sqrt(m[2]);
   s->step++;
@@ -358,15 +358,15 @@ void step_advance(struct sph_sim *s) {
    * every balance_interval steps and runs at the next such rebuild, where
    * a new split costs nothing extra and changes no result. */
   if (s->cfg.balance_interval > 0 && s->total_steps % s->cfg.balance_interval == 0)
-    s->balance_due = 1;
-  if (rebuild && s->balance_due) {
-    if (decomposition_balance(s, s->cfg.balance_trigger)) s->rebalances++;
-    s->balance_due = 0;
+    s->par.balance_due = 1;
+  if (rebuild && s->par.balance_due) {
+    if (decomposition_balance(s, s->cfg.balance_trigger)) s->par.rebalances++;
+    s->par.balance_due = 0;
   }
   if (rebuild) halo_rebuild(s);
   double t6 = MPI_Wtime();
-  s->t_halo += t_halo + (t5 - t4);
-  s->t_compute += (t4 - t0) - t_halo;
-  s->t_rebuild += t6 - t5;
+  s->timers.halo += t_halo + (t5 - t4);
+  s->timers.compute += (t4 - t0) - t_halo;
+  s->timers.rebuild += t6 - t5;
 }
 

@@ -45,10 +45,10 @@ static double push_fraction(const struct sph_sim *s, long max_steps) {
 static void quasi_static_check(struct sph_sim *s, const struct sph_diagnostics *d) {
   const struct sph_config *c = &s->cfg;
   if (c->qs_check == sph_qs_off || d->stage != sph_stage_push || d->time <= 0.0) return;
-  s->qs_max_ratio = fmax(s->qs_max_ratio, d->kinetic_ratio);
-  s->qs_max_inertial = fmax(s->qs_max_inertial, d->inertial);
+  s->qs.max_ratio = fmax(s->qs.max_ratio, d->kinetic_ratio);
+  s->qs.max_inertial = fmax(s->qs.max_inertial, d->inertial);
   const int over = d->kinetic_ratio > c->qs_max_kinetic_ratio || d->inertial > c->qs_max_inertial;
-  if (!over || (s->qs_warned && c->qs_check == sph_qs_warn)) return;
+  if (!over || (s->qs.warned && c->qs_check == sph_qs_warn)) return;
   char why[600];
   snprintf(why, sizeof why,
            "the run left the quasi-static regime at step %ld (t = %g s, shortening %.3g cm): "
@@ -59,7 +59,7 @@ static void quasi_static_check(struct sph_sim *s, const struct sph_diagnostics *
            d->inertial, c->qs_max_inertial);
   if (c->qs_check == sph_qs_stop) sph_fail_all(s->rank == 0 ? why : NULL);
   if (s->rank == 0) fprintf(stderr, "sandsph: warning: %s (warned once)\n", why);
-  s->qs_warned = 1;
+  s->qs.warned = 1;
 }
 
 /* The push starts from rest at time 0, displacements measured from here. */
@@ -70,15 +70,15 @@ static void push_start(struct sph_sim *s, struct sph_output *out) {
   s->step = 0;
   s->time = 0.0;
   s->damping = 0.0;
-  s->next_snap_shortening = c->snapshot_shortening > 0 ? c->snapshot_shortening : INFINITY;
-  s->next_snap_time = c->snapshot_time > 0 ? c->snapshot_time : INFINITY;
-  s->next_ckpt_time = c->ckpt_time > 0 ? c->ckpt_time : INFINITY;
+  s->cadence.next_snap_shortening = c->snapshot_shortening > 0 ? c->snapshot_shortening : INFINITY;
+  s->cadence.next_snap_time = c->snapshot_time > 0 ? c->snapshot_time : INFINITY;
+  s->cadence.next_ckpt_time = c->ckpt_time > 0 ? c->ckpt_time : INFINITY;
   diagnostics_compute(s, &d);
   if (out) {
     output_series(out, &d);
     if (c->snapshot_geostatic) {
       output_snapshot(out, &s->p, &d);
-      s->snapshots_written++;
+      s->cadence.snapshots_written++;
     }
   }
 }
@@ -96,15 +96,15 @@ static void push_after_step(struct sph_sim *s, struct sph_output *out, void *ctx
   const struct sph_config *c = &s->cfg;
   struct push *ps = ctx;
   ps->wrote_last = 0;
-  int snap = s->snap_wall_due;
-  if (s->shortening >= s->next_snap_shortening - 1e-12) {
+  int snap = s->cadence.snap_wall_due;
+  if (s->shortening >= s->cadence.next_snap_shortening - 1e-12) {
     snap = 1;
-    control_cadence_advance(&s->next_snap_shortening, s->shortening, 1e-12,
+    control_cadence_advance(&s->cadence.next_snap_shortening, s->shortening, 1e-12,
                             c->snapshot_shortening);
   }
-  if (s->time >= s->next_snap_time) {
+  if (s->time >= s->cadence.next_snap_time) {
     snap = 1;
-    control_cadence_advance(&s->next_snap_time, s->time, 0.0, c->snapshot_time);
+    control_cadence_advance(&s->cadence.next_snap_time, s->time, 0.0, c->snapshot_time);
   }
   if (out && (snap || s->step % c->series_interval == 0)) {
     diagnostics_compute(s, &ps->d);
@@ -113,11 +113,11 @@ static void push_after_step(struct sph_sim *s, struct sph_output *out, void *ctx
     if (snap) {
       double t0 = MPI_Wtime();
       output_snapshot(out, &s->p, &ps->d);
-      s->snapshots_written++;
-      s->t_output += MPI_Wtime() - t0;
-      s->t_snap += MPI_Wtime() - t0;
-      s->n_snap++;
-      s->wall_last_snap = MPI_Wtime();
+      s->cadence.snapshots_written++;
+      s->timers.output += MPI_Wtime() - t0;
+      s->timers.snap += MPI_Wtime() - t0;
+      s->timers.n_snap++;
+      s->cadence.wall_last_snap = MPI_Wtime();
       ps->wrote_last = 1;
     }
   }
@@ -125,21 +125,21 @@ static void push_after_step(struct sph_sim *s, struct sph_output *out, void *ctx
 
 long simulation_run(struct sph_sim *s, struct sph_output *out, long max_steps) {
   const struct sph_config *c = &s->cfg;
-  s->wall_start = s->wall_last_ckpt = s->wall_last_snap = MPI_Wtime();
-  s->stop_requested = 0;
+  s->cadence.wall_start = s->cadence.wall_last_ckpt = s->cadence.wall_last_snap = MPI_Wtime();
+  s->ctl.stop_requested = 0;
   const int resumed_in_push = s->resumed && s->stage == sph_stage_push;
   if (s->stage == sph_stage_geostatic) {
     geostatic_start(s, out); /* by [geostatic] method; a resumed stage continues */
-    if (s->stop_requested) return -1;
+    if (s->ctl.stop_requested) return -1;
     push_start(s, out);
   } else if (!s->resumed) {
     push_start(s, out);
   }
   sim_set_gravity(s, s->time); /* a restart continues a tilt ramp */
-  s->t_halo = s->t_compute = s->t_rebuild = s->t_output = 0.0; /* push stage only */
-  s->t_snap = s->t_ckpt = 0.0;
-  s->n_snap = s->n_ckpt = 0;
-  s->halo.bytes_sent = 0.0;
+  s->timers.halo = s->timers.compute = s->timers.rebuild = s->timers.output = 0.0; /* push stage only */
+  s->timers.snap = s->timers.ckpt = 0.0;
+  s->timers.n_snap = s->timers.n_ckpt = 0;
+  s->par.halo.bytes_sent = 0.0;
   double t_start = MPI_Wtime();
   long steps_start = s->step;
   /* a run resumed from the checkpoint of its last step still owes its
@@ -156,24 +156,24 @@ long simulation_run(struct sph_sim *s, struct sph_output *out, long max_steps) {
     diagnostics_compute(s, &ps.d);
     if (s->step % c->series_interval != 0) output_series(out, &ps.d); /* else just written */
     output_snapshot(out, &s->p, &ps.d);
-    s->snapshots_written++;
+    s->cadence.snapshots_written++;
   }
-  long migrated = s->migrated, contacts = s->wall_contacts;
+  long migrated = s->par.migrated, contacts = s->wall_contacts;
   MPI_Allreduce(MPI_IN_PLACE, &migrated, 1, MPI_LONG, MPI_SUM, s->comm);
   MPI_Allreduce(MPI_IN_PLACE, &contacts, 1, MPI_LONG, MPI_SUM, s->comm);
   sph_message("walls: %ld times a soil particle was put back on a box wall face", contacts);
   if (c->qs_check != sph_qs_off && out)
     sph_message("quasi-static: largest kinetic/elastic energy %.3g (limit %.3g), inertial number "
                 "%.3g (limit %.3g) over the series rows of this push",
-                s->qs_max_ratio, c->qs_max_kinetic_ratio, s->qs_max_inertial, c->qs_max_inertial);
+                s->qs.max_ratio, c->qs_max_kinetic_ratio, s->qs.max_inertial, c->qs_max_inertial);
   sph_message("decomposition: %ld rebalances, last imbalance %.3f (max/mean cost - 1)",
-              s->rebalances, s->imbalance);
+              s->par.rebalances, s->par.imbalance);
   long steps = s->step - steps_start;
   double pps = steps * (double)(s->n_soil_global + s->n_wall_global) / (wall + 1e-12);
   sph_message("push done: %ld steps, t = %.5g s, shortening = %.4g cm, %.1f s wall, "
               "%.3g particle-steps/s (%d ranks), %ld rebuilds, %ld migrations, halo %.1f%%",
               s->step, s->time, 100 * s->shortening, wall, pps, s->nranks, s->rebuilds, migrated,
-              100.0 * s->t_halo / (s->t_halo + s->t_compute + s->t_rebuild + 1e-12));
+              100.0 * s->timers.halo / (s->timers.halo + s->timers.compute + s->timers.rebuild + 1e-12));
   if (out) timings_write(s, out, wall, pps, migrated);
   return s->step;
 }

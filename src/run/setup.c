@@ -66,7 +66,7 @@ int simulation_init(struct sph_sim *s, const struct sph_config *cfg, MPI_Comm co
   MPI_Allreduce(MPI_IN_PLACE, &ylo, 1, MPI_DOUBLE, MPI_MIN, comm);
   MPI_Allreduce(MPI_IN_PLACE, &yhi, 1, MPI_DOUBLE, MPI_MIN, comm);
   s->domain_height = -yhi - ylo + s->spacing;
-  MPI_Query_thread(&s->mpi_thread_level);
+  MPI_Query_thread(&s->par.mpi_thread_level);
   step_init(s);
   control_attach(s);
   s->stage = cfg->geostatic_enabled ? sph_stage_geostatic : sph_stage_push;
@@ -77,9 +77,9 @@ int simulation_init(struct sph_sim *s, const struct sph_config *cfg, MPI_Comm co
 void simulation_free(struct sph_sim *s) {
   particles_free(&s->p);
   grid_free(&s->grid);
-  halo_free(&s->halo);
-  free(s->col_bounds);
+  halo_free(&s->par.halo);
+  free(s->par.col_bounds);
   step_free(s);
-  s->col_bounds = NULL;
+  s->par.col_bounds = NULL;
 }
 

@@ -161,10 +161,10 @@ void scene_build(struct sph_sim *s, int *nerrors) {
   int ncx = s->grid.ncx;
   double *cost = sph_calloc(ncx, sizeof(double));
   for (size_t i = 0; i < n; i++) cost[grid_column_of(&s->grid, cand[i].x)] += 1.0;
-  s->col_bounds = sph_malloc((s->nranks + 1) * sizeof(int));
-  decomposition_split(cost, ncx, s->nranks, s->col_bounds);
+  s->par.col_bounds = sph_malloc((s->nranks + 1) * sizeof(int));
+  decomposition_split(cost, ncx, s->nranks, s->par.col_bounds);
   free(cost);
-  grid_set_columns(&s->grid, s->col_bounds[s->rank], s->col_bounds[s->rank + 1]);
+  grid_set_columns(&s->grid, s->par.col_bounds[s->rank], s->par.col_bounds[s->rank + 1]);
 
   s->n_soil_global = (int64_t)nsoil;
   s->n_wall_global = (int64_t)(n - nsoil);

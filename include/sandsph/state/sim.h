@@ -85,17 +85,70 @@ struct sph_pair_data {
   double *rec;       /* rec[SPH_PD_N * j + PD_...] */
 };
 
+/* The parallel runtime of a rank beside the physics: its part of the
+ * domain, the halos, the thread blocks of the step (parallel/). */
+struct sph_runtime {
+  struct sph_halo halo;
+  int *col_bounds;      /* nranks + 1: rank r owns columns [b[r], b[r+1]) */
+  long migrated;        /* particles moved to another rank (this rank received) */
+  long rebalances;      /* times the column split was redone */
+  double imbalance;     /* last measured max/mean cost - 1 */
+  int balance_due;      /* a load-balance check waits for the next rebuild */
+  int mpi_thread_level; /* MPI_Init_thread provided level */
+  long *task_flags;     /* per block: the step whose pass last finished (parallel/step.c) */
+  long task_epoch;
+  int *task_cols;       /* per block: its first owned column (nb + 1 bounds) */
+  double (*task_maxima)[4]; /* per task block: displacement^2 (walls before their
+                             * move), v^2, a^2, displacement^2 (walls moved) */
+  size_t *task_bad;     /* per task block: first particle that blew up, or SIZE_MAX */
+};
+
+/* Output and checkpoint cadence of the run (part of the checkpointed
+ * state, but for the wall-clock marks and the due flags). */
+struct sph_cadence {
+  double next_snap_shortening, next_snap_time;
+  int snapshots_written;
+  double next_ckpt_time;
+  long last_ckpt_step;
+  long series_rows;     /* rows of series.csv at the last checkpoint (-1: unknown) */
+  int ckpt_due, snap_wall_due;
+  double wall_start, wall_last_ckpt, wall_last_snap; /* MPI_Wtime marks */
+};
+
+/* Stop requests and the control flags between steps (control/). */
+struct sph_control {
+  volatile int stop_requested; /* signal or wall-time limit: checkpoint and stop */
+  /* control flags (signal, wall-time limits) reduced with the step's
+   * maxima, so a step costs one Allreduce; valid for `step` only.
+   * `sample` (set by control/) fills this rank's part; NULL: none. */
+  void (*sample)(const struct sph_sim *s, struct sph_control_flags *f);
+  struct sph_control_flags flags;
+  long step;
+};
+
+/* The quasi-static watch of the push (run/push.c). */
+struct sph_qs_watch {
+  int warned;           /* the warning was printed */
+  double max_ratio, max_inertial; /* largest values of the push so far */
+};
+
+/* Timings of the push stage (s), for timings.json. */
+struct sph_timings {
+  double halo, rebuild, compute, output;
+  double snap, ckpt;    /* time in snapshots and checkpoints */
+  long n_snap, n_ckpt;
+};
+
 struct sph_sim {
   struct sph_config cfg;
   MPI_Comm comm;
   int rank, nranks;
   int quiet;
 
+  /* physics state: particles, their cells, materials, walls, time */
   struct sph_particles p;
   struct sph_grid grid;
   struct sph_kernel kern;
-  struct sph_halo halo;
-  int *col_bounds;      /* nranks + 1: rank r owns columns [b[r], b[r+1]) */
   const struct sph_integrator *integrator;
   struct sph_nlist nlist;      /* neighbour lists of the last rebuild (core/nlist.h) */
   struct sph_pair_data pd;     /* per-step neighbour data (sph/rates.c) */
@@ -122,43 +175,15 @@ struct sph_sim {
   double shortening;
   long rebuilds;
   long wall_contacts;   /* soil particles put back on a box wall face (this rank) */
-  long migrated;        /* particles moved to another rank (this rank received) */
-  long rebalances;      /* times the column split was redone */
-  int qs_warned;        /* the quasi-static warning was printed (run/push.c) */
-  double qs_max_ratio, qs_max_inertial; /* largest values of the push so far */
-  double imbalance;     /* last measured max/mean cost - 1 */
-  int balance_due;      /* a load-balance check waits for the next rebuild */
-  int mpi_thread_level; /* MPI_Init_thread provided level */
-  long *task_flags;     /* per block: the step whose pass last finished (parallel/step.c) */
-  long task_epoch;
-  int *task_cols;       /* per block: its first owned column (nb + 1 bounds) */
-  double (*task_maxima)[4]; /* per task block: displacement^2 (walls before their
-                             * move), v^2, a^2, displacement^2 (walls moved) */
-  size_t *task_bad;     /* per task block: first particle that blew up, or SIZE_MAX */
-
-  /* output and checkpoint cadence (part of the checkpointed state) */
-  double next_snap_shortening, next_snap_time;
-  int snapshots_written;
   int resumed;          /* state came from a checkpoint */
   int settling;         /* in the settle of k0 / implicit (geostatic_settle; checkpointed) */
-  double next_ckpt_time;
-  long last_ckpt_step;
-  long series_rows;     /* rows of series.csv at the last checkpoint (-1: unknown) */
-  volatile int stop_requested; /* signal or wall-time limit: checkpoint and stop */
-  int ckpt_due, snap_wall_due;
-  /* control flags (signal, wall-time limits) reduced with the step's
-   * maxima, so a step costs one Allreduce; valid for control_step only.
-   * control_sample (set by control/) fills this rank's part; NULL: none. */
-  void (*control_sample)(const struct sph_sim *s, struct sph_control_flags *f);
-  struct sph_control_flags control;
-  long control_step;
-  double wall_start, wall_last_ckpt, wall_last_snap;
   char failure[640];    /* why this rank stops the run (parallel/step.c), "" if fine */
 
-  /* timings (s) */
-  double t_halo, t_rebuild, t_compute, t_output;
-  double t_snap, t_ckpt; /* push stage: time in snapshots and checkpoints */
-  long n_snap, n_ckpt;
+  struct sph_runtime par;     /* parallel runtime (parallel/) */
+  struct sph_cadence cadence; /* output and checkpoint cadence (run/, control/, io/) */
+  struct sph_control ctl;     /* stop requests, control flags (control/) */
+  struct sph_qs_watch qs;     /* quasi-static watch (run/push.c) */
+  struct sph_timings timers;  /* push-stage timings (io/timings.c) */
 };
 
 /* Owned particle range (owned particles are contiguous after a rebuild). */

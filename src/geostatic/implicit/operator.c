@@ -12,7 +12,7 @@
  * over the same send/receive ranges as halo_exchange (both sides hold
  * those particles in the same (cell, gid) order). */
 void implicit_ghost_values(struct sph_sim *s, double *val, int w) {
-  struct sph_halo *h = &s->halo;
+  struct sph_halo *h = &s->par.halo;
   enum { tag_left = 301, tag_right = 302 };
   MPI_Request req[4];
   int nreq = 0;

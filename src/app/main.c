@@ -119,6 +119,7 @@ static int bad_usage(const char *msg, const char *arg) {
 
 int main(int argc, char **argv) {
   control_install_signal_handlers(); /* before anything else: no signal is lost */
+  sandsph_register_plugins();        /* the wall shapes' keys, before any config */
   int provided;
   /* SERIALIZED: the halo messages are completed by the main thread inside
    * the step's parallel region (parallel/step.c). SANDSPH_NO_TASKS=1 asks

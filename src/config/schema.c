@@ -7,6 +7,9 @@
 #include "sandsph/config/config.h"
 
 #include <stddef.h>
+#include <string.h>
+
+#include "sandsph/core/error.h"
 
 #define CFG(f) offsetof(struct sph_config, f)
 #define MAT(f) offsetof(struct sph_material_config, f)
@@ -52,9 +55,8 @@ static const struct config_enum_name dp_match_names[] = {
     {NULL, 0}};
 static const struct config_enum_name region_shape_names[] = {
     {"box", sph_shape_box}, {"polygon", sph_shape_polygon}, {NULL, 0}};
-static const struct config_enum_name wall_shape_names[] = {
-    {"box", sph_shape_box}, {"segment", sph_shape_segment}, {"polygon", sph_shape_polygon},
-    {"circle", sph_shape_circle}, {NULL, 0}};
+/* The wall shapes: filled in by config_register_plugin (walls/shapes.c). */
+static struct config_enum_name wall_shape_names[SPH_CONFIG_MAX_PLUGINS + 1];
 static const struct config_enum_name side_names[] = {
     {"left", sph_wall_side_left}, {"right", sph_wall_side_right}, {NULL, 0}};
 static const struct config_enum_name slip_names[] = {
@@ -421,30 +423,14 @@ static const struct config_key region_keys[] = {
      .doc = "where regions overlap, the higher priority (then the later one) wins"},
 };
 
-static const struct config_key wall_keys[] = {
+/* The keys every wall has; each shape adds its own (config_register_plugin). */
+static struct config_key wall_keys[SPH_CONFIG_MAX_SECTION_KEYS] = {
     {.name = "shape", ENUM(wall_shape_names), .unit = "", .def = NULL,
      .offset = WAL(shape),
-     .doc = "box (filled with lattice particles), segment, polygon (a rigid body "
-            "filled with particles: rows along its edges, the lattice inside), or circle "
-            "(a rigid disc filled with rings of particles at the spacing)"},
-    {.name = "box", LIST(4), .unit = "m", .def = NULL, .when_key = "shape",
-     .when_value = "box", .offset = WAL(box),
-     .doc = "xmin xmax ymin ymax, inside the domain"},
-    {.name = "segment", LIST(4), .unit = "m", .def = NULL, .when_key = "shape",
-     .when_value = "segment", .offset = WAL(segment),
-     .doc = "x0 y0 x1 y1, non-zero length, inside the domain"},
-    {.name = "vertices", .type = config_type_list, .count = 0, .min_count = 6,
-     .max_count = 2 * SPH_MAX_VERTICES, .group = 2,
-     .count_offset = WAL(nvertices), .unit = "m", .def = NULL,
-     .when_key = "shape", .when_value = "polygon", .offset = WAL(vertices),
-     .doc = "x0 y0 x1 y1 ...: 3 to 32 vertices, inside the domain, non-zero area, "
-            "not crossing itself"},
-    {.name = "centre", LIST(2), .unit = "m", .def = NULL, .when_key = "shape",
-     .when_value = "circle", .offset = WAL(centre),
-     .doc = "x y of the disc's centre; the disc must lie inside the domain"},
-    {.name = "radius", DOUBLE, .unit = "m", .def = NULL, GT(0), .when_key = "shape",
-     .when_value = "circle", .offset = WAL(radius),
-     .doc = "of the disc: at least 2 spacings and the smoothing length h"},
+     .doc = "the wall's shape (a plug-in, src/walls/shape_<name>.c, with its own keys below: "
+            "box filled with lattice particles; segment; polygon, a rigid body filled with "
+            "particles, rows along its edges and the lattice inside; circle, a rigid disc "
+            "filled with rings of particles at the spacing)"},
     {.name = "side", ENUM(side_names), .unit = "", .def = "left",
      .offset = WAL(side),
      .doc = "segment: particle layers on the left or right of p0 -> p1"},
@@ -470,6 +456,7 @@ static const struct config_key wall_keys[] = {
      .when_key = "slip", .when_value = "coulomb", .offset = WAL(friction_cohesion),
      .doc = "slip = coulomb: the wall's cohesion c_b"},
 };
+enum { wall_common_keys = 8 }; /* the entries above (checked by config_register_plugin) */
 
 #define NKEYS(a) ((int)(sizeof(a) / sizeof((a)[0])))
 #define PLAIN(n, k, d) \
@@ -481,7 +468,7 @@ static const struct config_key wall_keys[] = {
    .line_offset = offsetof(type, line), .keys = (k), .nkeys = NKEYS(k),     \
    .doc = (d)}
 
-const struct config_section config_sections[] = {
+struct config_section config_sections[] = {
     PLAIN("run", run_keys, "What the run is called and what ends it. At least "
           "one of shortening, end_time and max_steps must be > 0."),
     PLAIN("domain", domain_keys, "The box every particle stays in."),
@@ -508,10 +495,15 @@ const struct config_section config_sections[] = {
              SPH_MAX_REGIONS, region_keys,
              "Soil particles on the lattice inside a shape, e.g. [region.layer1]. "
              "At least one region is needed."),
-    INSTANCE("wall", walls, nwalls, struct sph_wall_config, SPH_MAX_WALLS,
-             wall_keys,
-             "Layers of boundary particles, e.g. [wall.base]. A wall with a "
-             "non-zero velocity is mobile."),
+    {.name = "wall", .instance = 1, .max_instances = SPH_MAX_WALLS,
+     .array_offset = CFG(walls), .count_offset = CFG(nwalls),
+     .stride = sizeof(struct sph_wall_config),
+     .name_offset = offsetof(struct sph_wall_config, name),
+     .line_offset = offsetof(struct sph_wall_config, line), .keys = wall_keys,
+     .nkeys = wall_common_keys, /* + the shapes' keys, as they register */
+     .doc = "Layers of boundary particles, e.g. [wall.base]. A wall with a "
+            "non-zero velocity is mobile. The keys of each shape come from its plug-in "
+            "(src/walls/shape_<name>.c)."},
 };
 const int config_nsections = NKEYS(config_sections);
 
@@ -524,7 +516,7 @@ _Static_assert(NKEYS(run_keys) <= SPH_CONFIG_MAX_SECTION_KEYS &&
                    NKEYS(output_keys) <= SPH_CONFIG_MAX_SECTION_KEYS &&
                    NKEYS(material_keys) <= SPH_CONFIG_MAX_SECTION_KEYS &&
                    NKEYS(region_keys) <= SPH_CONFIG_MAX_SECTION_KEYS &&
-                   NKEYS(wall_keys) <= SPH_CONFIG_MAX_SECTION_KEYS,
+                   wall_common_keys <= SPH_CONFIG_MAX_SECTION_KEYS,
                "raise SPH_CONFIG_MAX_SECTION_KEYS");
 
 /* Named materials: their values replace the defaults for that section name. */
@@ -538,3 +530,54 @@ const struct config_preset config_presets[] = {
     {"material", "microbeads", "glass microbeads", microbeads_values},
 };
 const int config_npresets = NKEYS(config_presets);
+
+/* ---- plug-ins (config.h) ---------------------------------------------------- */
+
+static const struct config_plugin *plugins[SPH_CONFIG_MAX_PLUGINS];
+static int nplugins;
+
+int config_register_plugin(const struct config_plugin *p) {
+  /* only wall shapes so far: the enum `shape` of [wall.NAME] */
+  if (strcmp(p->section, "wall") || strcmp(p->selector, "shape"))
+    sph_error("plug-in %s: only [wall] shape plug-ins are supported", p->name);
+  int id = 0;
+  for (int i = 0; i < nplugins; i++) {
+    if (plugins[i] == p) return i;
+    if (!strcmp(plugins[i]->section, p->section)) id++;
+  }
+  struct config_section *sec = NULL;
+  for (int i = 0; i < config_nsections; i++)
+    if (!strcmp(config_sections[i].name, p->section)) sec = &config_sections[i];
+  if (!sec || sec->keys != wall_keys || !wall_keys[wall_common_keys - 1].name)
+    sph_error("plug-in %s: the [%s] section is not laid out for plug-ins", p->name, p->section);
+  if (nplugins == SPH_CONFIG_MAX_PLUGINS || sec->nkeys + p->nkeys > SPH_CONFIG_MAX_SECTION_KEYS)
+    sph_error("plug-in %s: raise SPH_CONFIG_MAX_PLUGINS or SPH_CONFIG_MAX_SECTION_KEYS", p->name);
+  for (int k = 0; k < p->nkeys; k++) {
+    for (int j = 0; j < sec->nkeys; j++)
+      if (!strcmp(sec->keys[j].name, p->keys[k].name))
+        sph_error("plug-in %s: key %s is already a key of [%s]", p->name, p->keys[k].name,
+                  p->section);
+    if (p->keys[k].def)
+      sph_error("plug-in %s: key %s has a default (the shapes share one parameter block)",
+                p->name, p->keys[k].name);
+  }
+  for (int i = 0; wall_shape_names[i].name; i++)
+    if (!strcmp(wall_shape_names[i].name, p->name))
+      sph_error("plug-in %s: the name is taken", p->name);
+  wall_shape_names[id] = (struct config_enum_name){p->name, id};
+  wall_shape_names[id + 1] = (struct config_enum_name){NULL, 0};
+  for (int k = 0; k < p->nkeys; k++) {
+    struct config_key key = p->keys[k];
+    key.when_key = p->selector;
+    key.when_value = p->name;
+    wall_keys[sec->nkeys++] = key;
+  }
+  plugins[nplugins++] = p;
+  return id;
+}
+
+const struct config_plugin *config_plugin_of(const char *section, int id) {
+  for (int i = 0, n = 0; i < nplugins; i++)
+    if (!strcmp(plugins[i]->section, section) && n++ == id) return plugins[i];
+  return NULL;
+}

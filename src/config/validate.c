@@ -7,6 +7,7 @@
 #include "internal.h"
 
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -96,15 +97,15 @@ static int point_inside(const struct box_check *b, double x, double y) {
 
 /* A [xmin xmax ymin ymax] box: ordered and inside the domain. */
 static void load_check_box(struct load_state *st, const struct box_check *b,
-                           int sec, int inst, const double *box) {
+                           int sec, int inst, const char *key, const double *box) {
   if (!(box[0] < box[1]) || !(box[2] < box[3])) {
-    cfg_load_key_error(st, sec, inst, "box",
+    cfg_load_key_error(st, sec, inst, key,
                    "must have xmin < xmax and ymin < ymax, got %g %g %g %g",
                    box[0], box[1], box[2], box[3]);
     return;
   }
   if (b->ok && !(point_inside(b, box[0], box[2]) && point_inside(b, box[1], box[3])))
-    cfg_load_key_error(st, sec, inst, "box",
+    cfg_load_key_error(st, sec, inst, key,
                    "box %g %g %g %g is not inside the domain %g %g %g %g", box[0],
                    box[1], box[2], box[3], b->domain[0], b->domain[1],
                    b->domain[2], b->domain[3]);
@@ -113,7 +114,7 @@ static void load_check_box(struct load_state *st, const struct box_check *b,
 /* A polygon (a region's or a wall's): vertices inside the domain, a
  * non-zero area, no edge crossing another. */
 static void load_check_polygon(struct load_state *st, const struct box_check *b, int sec, int i,
-                               const double *vert, int n) {
+                               const char *key, const double *vert, int n) {
   const double *d = st->cfg->domain;
   double area = 0;
   int outside = -1;
@@ -125,15 +126,52 @@ static void load_check_polygon(struct load_state *st, const struct box_check *b,
   }
   area *= 0.5;
   if (outside >= 0)
-    cfg_load_key_error(st, sec, i, "vertices",
+    cfg_load_key_error(st, sec, i, key,
                        "vertex %d (%g, %g) is not inside the domain %g %g %g %g", outside,
                        vert[2 * outside], vert[2 * outside + 1], d[0], d[1], d[2], d[3]);
   if (!(fabs(area) >= 1e-9 * st->cfg->spacing * st->cfg->spacing))
-    cfg_load_key_error(st, sec, i, "vertices", "polygon has zero area");
+    cfg_load_key_error(st, sec, i, key, "polygon has zero area");
   else if (polygon_self_intersects(vert, n, &outside))
-    cfg_load_key_error(st, sec, i, "vertices",
+    cfg_load_key_error(st, sec, i, key,
                        "polygon crosses itself (edge from vertex %d meets a later edge); "
                        "list the vertices in order around the shape", outside);
+}
+
+/* ---- what a plug-in's check sees (config.h) ----------------------------- */
+
+struct config_check {
+  struct load_state *st;
+  const struct box_check *b;
+  int sec, inst;
+};
+
+const struct sph_config *config_check_config(const struct config_check *ck) { return ck->st->cfg; }
+int config_check_key_given(struct config_check *ck, const char *key) {
+  return key_given(ck->st, ck->sec, ck->inst, key);
+}
+int config_check_key_fine(struct config_check *ck, const char *key) {
+  return key_fine(ck->st, ck->sec, ck->inst, key);
+}
+void config_check_error(struct config_check *ck, const char *key, const char *fmt, ...) {
+  char msg[1024];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  cfg_load_key_error(ck->st, ck->sec, ck->inst, key, "%s", msg);
+}
+int config_check_global_key_fine(struct config_check *ck, const char *section, const char *key) {
+  return key_fine(ck->st, cfg_section_index(section), 0, key);
+}
+int config_check_domain_ok(const struct config_check *ck) { return ck->b->ok; }
+int config_check_inside(const struct config_check *ck, double x, double y) {
+  return ck->b->ok && point_inside(ck->b, x, y);
+}
+void config_check_box(struct config_check *ck, const char *key, const double box[4]) {
+  load_check_box(ck->st, ck->b, ck->sec, ck->inst, key, box);
+}
+void config_check_polygon(struct config_check *ck, const char *key, const double *v, int n) {
+  load_check_polygon(ck->st, ck->b, ck->sec, ck->inst, key, v, n);
 }
 
 double cfg_wall_speed_max(const struct sph_config *cfg) {
@@ -258,10 +296,10 @@ void cfg_load_check_consistency(struct load_state *st) {
       }
     }
     if (r->shape == sph_shape_box && key_given(st, sreg, i, "box"))
-      load_check_box(st, &b, sreg, i, r->box);
+      load_check_box(st, &b, sreg, i, "box", r->box);
     if (r->shape == sph_shape_polygon && key_given(st, sreg, i, "vertices") &&
         r->nvertices >= 3)
-      load_check_polygon(st, &b, sreg, i, r->vertices, r->nvertices);
+      load_check_polygon(st, &b, sreg, i, "vertices", r->vertices, r->nvertices);
   }
 
   int nmobile = 0;
@@ -269,46 +307,11 @@ void cfg_load_check_consistency(struct load_state *st) {
     struct sph_wall_config *wl = &cfg->walls[i];
     wl->mobile = wl->velocity[0] != 0 || wl->velocity[1] != 0;
     nmobile += wl->mobile;
-    if (wl->shape == sph_shape_box && key_given(st, swal, i, "box"))
-      load_check_box(st, &b, swal, i, wl->box);
-    if (wl->shape == sph_shape_polygon && key_given(st, swal, i, "vertices") &&
-        wl->nvertices >= 3)
-      load_check_polygon(st, &b, swal, i, wl->vertices, wl->nvertices);
-    if ((wl->shape == sph_shape_polygon || wl->shape == sph_shape_circle) &&
-        wl->slip != sph_slip_noslip && key_fine(st, swal, i, "slip"))
-      cfg_load_key_error(st, swal, i, "slip",
-                         "a %s wall is no-slip only: free slip and Coulomb friction need "
-                         "one wall normal (use box or segment walls for them)",
-                         wl->shape == sph_shape_circle ? "circle" : "polygon");
-    if (wl->shape == sph_shape_circle && key_given(st, swal, i, "radius")) {
-      /* walls/shape_circle.c: the rim's particles must not reach the soil
-       * across the disc (2 r >= the support 2 h) */
-      const double rmin = fmax(2.0 * cfg->spacing, cfg->h_over_spacing * cfg->spacing);
-      if (key_fine(st, spar, 0, "spacing") && key_fine(st, cfg_section_index("kernel"), 0,
-                                                       "h_over_spacing") &&
-          !(wl->radius >= rmin * (1 - 1e-9)))
-        cfg_load_key_error(st, swal, i, "radius",
-                           "must be at least %g m (2 spacings and the smoothing length h = "
-                           "%g m: the rim's particles must not reach the soil across the "
-                           "disc), got %g", rmin, cfg->h_over_spacing * cfg->spacing,
-                           wl->radius);
-      else if (b.ok && key_given(st, swal, i, "centre")) {
-        const double *o = wl->centre, r = wl->radius;
-        if (!(point_inside(&b, o[0] - r, o[1] - r) && point_inside(&b, o[0] + r, o[1] + r)))
-          cfg_load_key_error(st, swal, i, "centre",
-                             "the disc of centre (%g, %g) and radius %g is not inside the "
-                             "domain %g %g %g %g", o[0], o[1], r, d[0], d[1], d[2], d[3]);
-      }
-    }
-    if (wl->shape == sph_shape_segment && key_given(st, swal, i, "segment")) {
-      const double *g = wl->segment;
-      if (hypot(g[2] - g[0], g[3] - g[1]) <= 0)
-        cfg_load_key_error(st, swal, i, "segment", "must have non-zero length");
-      else if (b.ok && !(point_inside(&b, g[0], g[1]) && point_inside(&b, g[2], g[3])))
-        cfg_load_key_error(st, swal, i, "segment",
-                       "segment %g %g %g %g is not inside the domain %g %g %g %g",
-                       g[0], g[1], g[2], g[3], d[0], d[1], d[2], d[3]);
-    }
+    /* the shape's own checks (walls/shape_<name>.c) */
+    const struct config_plugin *sh = key_given(st, swal, i, "shape")
+                                         ? config_plugin_of("wall", wl->shape) : NULL;
+    struct config_check ck = {st, &b, swal, i};
+    if (sh && sh->check) sh->check(&ck, wl);
   }
 
   /* A quasi-static push: walls far slower than sound in the softest
@@ -339,18 +342,10 @@ void cfg_load_check_consistency(struct load_state *st) {
     const double t_end = cfg->shortening / vmob + 0.5 * wl->ramp_time;
     const double ux = wl->velocity[0] * (t_end - 0.5 * wl->ramp_time);
     const double uy = wl->velocity[1] * (t_end - 0.5 * wl->ramp_time);
+    const struct config_plugin *sh = config_plugin_of("wall", wl->shape);
     double lo[2], hi[2];
-    if (wl->shape == sph_shape_box) {
-      lo[0] = wl->box[0]; hi[0] = wl->box[1]; lo[1] = wl->box[2]; hi[1] = wl->box[3];
-    } else if (wl->shape == sph_shape_polygon) {
-      polygon_bounds(wl->vertices, wl->nvertices, lo, hi);
-    } else if (wl->shape == sph_shape_circle) {
-      lo[0] = wl->centre[0] - wl->radius; hi[0] = wl->centre[0] + wl->radius;
-      lo[1] = wl->centre[1] - wl->radius; hi[1] = wl->centre[1] + wl->radius;
-    } else {
-      lo[0] = fmin(wl->segment[0], wl->segment[2]); hi[0] = fmax(wl->segment[0], wl->segment[2]);
-      lo[1] = fmin(wl->segment[1], wl->segment[3]); hi[1] = fmax(wl->segment[1], wl->segment[3]);
-    }
+    if (!sh || !sh->bounds || !key_given(st, swal, i, "shape")) continue;
+    sh->bounds(wl, lo, hi);
     const double tol = cfg->spacing;
     if (lo[0] + ux < d[0] - tol || hi[0] + ux > d[1] + tol || lo[1] + uy < d[2] - tol ||
         hi[1] + uy > d[3] + tol)

@@ -3,6 +3,8 @@
  * and the first decomposition. */
 #include "sandsph/run/run.h"
 
+#include "sandsph/walls/shapes.h"
+
 #include <math.h>
 #include <string.h>
 
@@ -13,6 +15,8 @@
 #include "sandsph/scene/scene.h"
 #include "sandsph/time/integrator.h"
 #include "sandsph/walls/walls.h"
+
+void sandsph_register_plugins(void) { walls_register_shapes(); }
 
 int simulation_init(struct sph_sim *s, const struct sph_config *cfg, MPI_Comm comm, int quiet) {
   memset(s, 0, sizeof *s);

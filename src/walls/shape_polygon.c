@@ -7,11 +7,15 @@
  * (where two edges' rows meet), is dropped. The soil inside, or within
  * half a spacing of the outline, makes room. */
 #include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 
 #include "sandsph/core/error.h"
 #include "sandsph/core/polygon.h"
 #include "sandsph/walls/shapes.h"
+
+/* geom: x0 y0 x1 y1 ..., ngeom vertices */
+#define VERT(w) ((w)->geom)
 
 static int near_any(const double *xy, int n, double x, double y, double r) {
   for (int q = 0; q < n; q++) {
@@ -23,8 +27,8 @@ static int near_any(const double *xy, int n, double x, double y, double r) {
 
 /* Every particle of the wall into buf (room for cap), rows first. */
 static int polygon_points(const struct sph_wall_config *w, double dx, double *buf, int cap) {
-  const int nv = w->nvertices;
-  const double *v = w->vertices;
+  const int nv = w->ngeom;
+  const double *v = VERT(w);
   const double sgn = polygon_area2(v, nv) > 0 ? 1.0 : -1.0; /* the inside is on the left if > 0 */
   int n = 0;
   for (int e = 0; e < nv; e++) {
@@ -68,8 +72,8 @@ static int polygon_points(const struct sph_wall_config *w, double dx, double *bu
 }
 
 static int polygon_place(const struct sph_wall_config *w, double dx, double *xy) {
-  const int nv = w->nvertices;
-  const double *v = w->vertices;
+  const int nv = w->ngeom;
+  const double *v = VERT(w);
   double lo[2], hi[2], perimeter = 0.0;
   polygon_bounds(v, nv, lo, hi);
   for (int q = 0; q < nv; q++)
@@ -85,11 +89,11 @@ static int polygon_place(const struct sph_wall_config *w, double dx, double *xy)
 }
 
 static int polygon_occupies(const struct sph_wall_config *w, double dx, double x, double y) {
-  return polygon_contains(w->vertices, w->nvertices, x, y) ||
-         polygon_edge_distance(w->vertices, w->nvertices, x, y) < 0.5 * dx;
+  return polygon_contains(VERT(w), w->ngeom, x, y) ||
+         polygon_edge_distance(VERT(w), w->ngeom, x, y) < 0.5 * dx;
 }
 
-/* No single normal: a polygon wall is no-slip (config/validate.c). */
+/* No single normal: a polygon wall is no-slip (polygon_check). */
 static void polygon_setup(const struct sph_config *c, const struct sph_wall_config *wc,
                           struct sph_wall *rw) {
   (void)c;
@@ -97,6 +101,31 @@ static void polygon_setup(const struct sph_config *c, const struct sph_wall_conf
   rw->normal[0] = rw->normal[1] = 0.0;
 }
 
+static const struct config_key polygon_keys[] = {
+    {.name = "vertices", .type = config_type_list, .count = 0, .min_count = 6,
+     .max_count = 2 * SPH_MAX_VERTICES, .group = 2,
+     .count_offset = offsetof(struct sph_wall_config, ngeom), .unit = "m",
+     .offset = offsetof(struct sph_wall_config, geom),
+     .doc = "shape = polygon: x0 y0 x1 y1 ...: 3 to 32 vertices, inside the domain, "
+            "non-zero area, not crossing itself"},
+};
+
+static void polygon_check(struct config_check *ck, const void *instance) {
+  const struct sph_wall_config *w = instance;
+  if (config_check_key_given(ck, "vertices") && w->ngeom >= 3)
+    config_check_polygon(ck, "vertices", VERT(w), w->ngeom);
+  if (w->slip != sph_slip_noslip && config_check_key_fine(ck, "slip"))
+    config_check_error(ck, "slip", "a polygon wall is no-slip only: free slip and Coulomb "
+                       "friction need one wall normal (use box or segment walls for them)");
+}
+
+static void polygon_bounds_of(const void *instance, double lo[2], double hi[2]) {
+  const struct sph_wall_config *w = instance;
+  polygon_bounds(VERT(w), w->ngeom, lo, hi);
+}
+
 const struct wall_shape wall_shape_polygon = {
-    .id = sph_shape_polygon, .place = polygon_place, .occupies = polygon_occupies,
-    .setup = polygon_setup};
+    .config = {.section = "wall", .selector = "shape", .name = "polygon",
+               .keys = polygon_keys, .nkeys = 1, .check = polygon_check,
+               .bounds = polygon_bounds_of},
+    .place = polygon_place, .occupies = polygon_occupies, .setup = polygon_setup};

@@ -3,11 +3,16 @@
  * removed. */
 #include <math.h>
 
+#include <stddef.h>
+
 #include "sandsph/walls/shapes.h"
+
+/* geom: x0 y0 x1 y1 */
+#define SEG(w) ((w)->geom)
 
 /* Unit tangent, the unit normal towards the particles, and the length. */
 static double segment_frame(const struct sph_wall_config *w, double t[2], double n[2]) {
-  const double *s = w->segment;
+  const double *s = SEG(w);
   double tx = s[2] - s[0], ty = s[3] - s[1];
   double len = sqrt(tx * tx + ty * ty);
   tx /= len;
@@ -19,7 +24,7 @@ static double segment_frame(const struct sph_wall_config *w, double t[2], double
 }
 
 static int segment_place(const struct sph_wall_config *w, double dx, double *xy) {
-  const double *s = w->segment;
+  const double *s = SEG(w);
   double t[2], nv[2];
   const double len = segment_frame(w, t, nv);
   int ns = (int)lround(len / dx);
@@ -39,7 +44,7 @@ static int segment_place(const struct sph_wall_config *w, double dx, double *xy)
 }
 
 static int segment_occupies(const struct sph_wall_config *w, double dx, double x, double y) {
-  const double *s = w->segment;
+  const double *s = SEG(w);
   double t[2], nv[2];
   const double len = segment_frame(w, t, nv);
   double a = (x - s[0]) * t[0] + (y - s[1]) * t[1];
@@ -51,7 +56,7 @@ static int segment_occupies(const struct sph_wall_config *w, double dx, double x
 static void segment_setup(const struct sph_config *c, const struct sph_wall_config *wc,
                           struct sph_wall *rw) {
   (void)c;
-  double tx = wc->segment[2] - wc->segment[0], ty = wc->segment[3] - wc->segment[1];
+  double tx = SEG(wc)[2] - SEG(wc)[0], ty = SEG(wc)[3] - SEG(wc)[1];
   double len = sqrt(tx * tx + ty * ty);
   double nx = -ty / len, ny = tx / len; /* left side; soil is opposite */
   if (wc->side == sph_wall_side_right) { nx = -nx; ny = -ny; }
@@ -59,6 +64,32 @@ static void segment_setup(const struct sph_config *c, const struct sph_wall_conf
   rw->normal[1] = -ny;
 }
 
+static const struct config_key segment_keys[] = {
+    {.name = "segment", .type = config_type_list, .count = 4, .unit = "m",
+     .offset = offsetof(struct sph_wall_config, geom),
+     .doc = "shape = segment: x0 y0 x1 y1, non-zero length, inside the domain"},
+};
+
+static void segment_check(struct config_check *ck, const void *instance) {
+  const struct sph_wall_config *w = instance;
+  if (!config_check_key_given(ck, "segment")) return;
+  const double *g = SEG(w), *d = config_check_config(ck)->domain;
+  if (hypot(g[2] - g[0], g[3] - g[1]) <= 0)
+    config_check_error(ck, "segment", "must have non-zero length");
+  else if (config_check_domain_ok(ck) &&
+           !(config_check_inside(ck, g[0], g[1]) && config_check_inside(ck, g[2], g[3])))
+    config_check_error(ck, "segment", "segment %g %g %g %g is not inside the domain %g %g %g %g",
+                       g[0], g[1], g[2], g[3], d[0], d[1], d[2], d[3]);
+}
+
+static void segment_bounds(const void *instance, double lo[2], double hi[2]) {
+  const double *g = SEG((const struct sph_wall_config *)instance);
+  lo[0] = fmin(g[0], g[2]), hi[0] = fmax(g[0], g[2]);
+  lo[1] = fmin(g[1], g[3]), hi[1] = fmax(g[1], g[3]);
+}
+
 const struct wall_shape wall_shape_segment = {
-    .id = sph_shape_segment, .place = segment_place, .occupies = segment_occupies,
-    .setup = segment_setup};
+    .config = {.section = "wall", .selector = "shape", .name = "segment",
+               .keys = segment_keys, .nkeys = 1, .check = segment_check,
+               .bounds = segment_bounds},
+    .place = segment_place, .occupies = segment_occupies, .setup = segment_setup};

@@ -3,6 +3,7 @@
  * is accepted (--resolved: then print the resolved configuration). Used by
  * run_bad_inputs.py until the program itself can be driven. Writes no files. */
 #include "sandsph/config/config.h"
+#include "sandsph/run/run.h"
 #include "sandsph/core/error.h"
 
 #include <stdio.h>
@@ -10,6 +11,7 @@
 #include <string.h>
 
 int main(int argc, char **argv) {
+  sandsph_register_plugins(); /* the wall shapes' keys */
   const char *path = NULL;
   int resolved = 0, nset = 0;
   char **sets = calloc((size_t)argc, sizeof *sets);

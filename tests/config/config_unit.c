@@ -2,6 +2,7 @@
  * defaults and presets, round trip through config_write_resolved, --set
  * overrides, config_key_line, config_find_material and config_report. */
 #include "sandsph/config/config.h"
+#include "sandsph/run/run.h"
 #include "sandsph/core/error.h"
 
 #include <math.h>
@@ -171,14 +172,76 @@ static void check_full(const char *path) {
   CHECK(c->regions[1].vertices[57] == 0.03);
   CHECK(c->regions[1].material_id == mb && c->regions[2].material_id == 2);
   CHECK(c->regions[2].nvertices == 3);
-  CHECK(c->walls[0].shape == sph_shape_segment && c->walls[0].side == sph_wall_side_right);
+  CHECK(!strcmp(config_plugin_of("wall", c->walls[0].shape)->name, "segment") &&
+        c->walls[0].side == sph_wall_side_right);
   CHECK(c->walls[0].layers == 4 && c->walls[0].slip == sph_slip_freeslip);
   CHECK(c->walls[1].velocity[0] == -0.002 && c->walls[1].mobile == 1);
   CHECK(c->walls[0].line == 95); /* indented header */
   free(c);
 }
 
+/* A wall shape the config module has never heard of, registered as a
+ * plug-in here (issue 25: a shape is one file and one registration): its
+ * name becomes a value of [wall] shape, its key is required when chosen,
+ * refused otherwise, stored in the wall's geom block, documented, and its
+ * check and bounds run. */
+static int probe_checked;
+static void probe_check(struct config_check *ck, const void *instance) {
+  const struct sph_wall_config *w = instance;
+  probe_checked++;
+  if (config_check_key_given(ck, "probe_size") && w->geom[0] > 0.1)
+    config_check_error(ck, "probe_size", "the probe is too big (%g)", w->geom[0]);
+}
+static void probe_bounds(const void *instance, double lo[2], double hi[2]) {
+  (void)instance;
+  lo[0] = lo[1] = 0.1, hi[0] = hi[1] = 0.2;
+}
+static const struct config_key probe_keys[] = {
+    {.name = "probe_size", .type = config_type_double, .unit = "m",
+     .offset = offsetof(struct sph_wall_config, geom), .doc = "shape = probe: its size"}};
+static const struct config_plugin probe = {.section = "wall", .selector = "shape",
+                                           .name = "probe", .keys = probe_keys, .nkeys = 1,
+                                           .check = probe_check, .bounds = probe_bounds};
+
+static const char probe_scene[] =
+    "[run]\nname = probe\nmax_steps = 1\n[domain]\nxmin = 0\nxmax = 0.5\nymin = 0\nymax = 0.2\n"
+    "[particles]\nspacing = 0.005\n[material.sand]\n[region.layer]\nmaterial = sand\n"
+    "shape = box\nbox = 0.02 0.48 0.015 0.05\n[wall.base]\nshape = box\nbox = 0 0.5 0 0.015\n"
+    "[wall.p]\n";
+
+static void check_plugin(void) {
+  const int id = config_register_plugin(&probe);
+  CHECK(config_register_plugin(&probe) == id); /* again: a no-op */
+  CHECK(config_plugin_of("wall", id) == &probe);
+  char text[2048];
+  struct sph_config *c = sph_calloc(1, sizeof *c);
+  FILE *quiet = fopen("/dev/null", "w");
+  snprintf(text, sizeof text, "%sshape = probe\nprobe_size = 0.05\n", probe_scene);
+  probe_checked = 0;
+  CHECK(config_load_text(c, text, "probe", stderr) == 0);
+  CHECK(c->walls[1].shape == id && c->walls[1].geom[0] == 0.05 && probe_checked == 1);
+  snprintf(text, sizeof text, "%sshape = probe\nprobe_size = 0.5\n", probe_scene);
+  CHECK(config_load_text(c, text, "probe", quiet) != 0); /* its own check refuses */
+  snprintf(text, sizeof text, "%sshape = probe\n", probe_scene);
+  CHECK(config_load_text(c, text, "probe", quiet) != 0); /* its key is required */
+  snprintf(text, sizeof text, "%sshape = box\nbox = 0 0.01 0.1 0.2\nprobe_size = 0.05\n",
+           probe_scene);
+  CHECK(config_load_text(c, text, "probe", quiet) != 0); /* and refused for a box */
+  FILE *f = tmpfile();
+  config_write_reference(f);
+  long n = ftell(f);
+  char *ref = sph_malloc((size_t)n + 1);
+  rewind(f);
+  ref[fread(ref, 1, (size_t)n, f)] = '\0';
+  fclose(f);
+  CHECK(strstr(ref, "`probe_size`") && strstr(ref, "`probe`")); /* documented */
+  free(ref);
+  fclose(quiet);
+  free(c);
+}
+
 int main(int argc, char **argv) {
+  sandsph_register_plugins(); /* the wall shapes' keys */
   if (argc < 3) {
     fprintf(stderr, "usage: %s minimal.ini full.ini\n", argv[0]);
     return 2;
@@ -186,6 +249,7 @@ int main(int argc, char **argv) {
   check_minimal(argv[1]);
   check_full(argv[2]);
   for (int i = 1; i < argc; i++) check_roundtrip(argv[i]);
+  check_plugin(); /* last: it adds a shape to the schema */
   /* The reference documents every section. */
   FILE *f = tmpfile();
   config_write_reference(f);

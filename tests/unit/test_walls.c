@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "sandsph/config/config.h"
+#include "sandsph/run/run.h"
 #include "sandsph/core/error.h"
 #include "sandsph/core/polygon.h"
 #include "sandsph/walls/conditions.h"
@@ -47,8 +48,8 @@ static void polygon_checks(void) {
   w.shape = sph_shape_polygon;
   w.layers = 3;
   const double v[] = {0.648122, 0.0075, 0.7875, 0.0075, 0.7875, 0.0425, 0.5875, 0.0425};
-  w.nvertices = 4;
-  memcpy(w.vertices, v, sizeof v);
+  w.ngeom = 4; /* the polygon's vertices, in the wall's geom block */
+  memcpy(w.geom, v, sizeof v);
   const struct wall_shape *sh = wall_shape_of(sph_shape_polygon);
   const int n = sh->place(&w, dx, NULL);
   double *xy = sph_malloc(2 * (size_t)n * sizeof(double));
@@ -77,8 +78,8 @@ static void polygon_checks(void) {
   /* the same outline clockwise */
   struct sph_wall_config cw = w;
   for (int q = 0; q < 4; q++) {
-    cw.vertices[2 * q] = v[2 * (3 - q)];
-    cw.vertices[2 * q + 1] = v[2 * (3 - q) + 1];
+    cw.geom[2 * q] = v[2 * (3 - q)];
+    cw.geom[2 * q + 1] = v[2 * (3 - q) + 1];
   }
   const int ncw = sh->place(&cw, dx, NULL);
   check(ncw > n - n / 50 && ncw < n + n / 50, "polygon: clockwise vertices give the same body (+-2 %)");
@@ -89,6 +90,7 @@ static void polygon_checks(void) {
 }
 
 int main(void) {
+  sandsph_register_plugins(); /* the wall shapes' keys */
   polygon_checks();
   static struct sph_sim s;
   memset(&s, 0, sizeof s);

@@ -17,10 +17,12 @@
 #define SPH_MAX_REGIONS 32
 #define SPH_MAX_WALLS 32
 #define SPH_MAX_VERTICES 32
+#define SPH_WALL_GEOM_MAX (2 * SPH_MAX_VERTICES) /* doubles of a wall shape's parameters */
 
 /* Sizes of the bookkeeping tables at the end of struct sph_config. */
 #define SPH_CONFIG_MAX_SECTIONS 16     /* sections in the schema */
 #define SPH_CONFIG_MAX_SECTION_KEYS 24 /* keys in one section */
+#define SPH_CONFIG_MAX_PLUGINS 16      /* registered plug-ins (wall shapes) */
 #define SPH_CONFIG_MAX_OVERRIDES 64    /* --set options */
 #define SPH_CONFIG_OVERRIDE_MAX 256    /* kept text of one --set, for messages */
 
@@ -31,7 +33,7 @@ enum sph_geo_k0 { sph_geo_k0_elastic = 0, sph_geo_k0_jaky = 1 };
 enum sph_geo_solver { sph_geo_gmres = 0, sph_geo_bicgstab = 1 };
 enum sph_geo_unconverged { sph_geo_unconverged_warn = 0, sph_geo_unconverged_stop = 1 };
 enum sph_shape {
-  sph_shape_box = 0, sph_shape_polygon = 1, sph_shape_segment = 2, sph_shape_circle = 3
+  sph_shape_box = 0, sph_shape_polygon = 1 /* region shapes; wall shapes are plug-ins */
 };
 enum sph_slip { sph_slip_noslip = 0, sph_slip_freeslip = 1, sph_slip_coulomb = 2 };
 enum sph_wall_stress { sph_wall_stress_diagonal = 0, sph_wall_stress_isotropic = 1 };
@@ -88,14 +90,13 @@ struct sph_wall_config {
   char name[SPH_NAME_MAX];
   int line;
   int shape;                   /* box, segment, polygon or circle */
-  double box[4];               /* xmin xmax ymin ymax, m (filled with lattice) */
-  double segment[4];           /* x0 y0 x1 y1, m */
   int side;                    /* segment: particles on the left/right of p0->p1 */
   int layers;                  /* segment, polygon: particle layers along the edges (>= 3) */
-  int nvertices;               /* polygon */
-  double vertices[2 * SPH_MAX_VERTICES]; /* polygon: x0 y0 x1 y1 ..., m (filled) */
-  double centre[2];            /* circle: x y, m */
-  double radius;               /* circle: m (filled disc) */
+  /* The shape's own parameters, in its own layout (its keys' offsets point
+   * here: walls/shape_<name>.c), and how many values a variable list put
+   * there (a polygon's vertices / 2). */
+  double geom[SPH_WALL_GEOM_MAX];
+  int ngeom;
   double velocity[2];          /* m/s, prescribed after the geostatic stage */
   double ramp_time;            /* s, velocity ramps linearly from 0 */
   int slip;                    /* enum sph_slip (walls/conditions.h) */
@@ -324,8 +325,53 @@ struct config_preset {
   const char *const (*values)[2]; /* {key, value} pairs, ended by {NULL, NULL} */
 };
 
-extern const struct config_section config_sections[];
+extern struct config_section config_sections[]; /* plug-ins add keys (below) */
 extern const int config_nsections;
+
+/* ---- Plug-ins that own their keys ---------------------------------------
+ * A plug-in is one value of an enum key of an instance section (a wall
+ * shape: [wall.NAME] shape = circle) with the keys only it reads, its
+ * checks and the extent of its geometry. Registered before any config is
+ * loaded (walls/shapes.c: walls_register_shapes), it is then part of the
+ * schema: its name is a value of the enum, its keys are required (no
+ * default) when it is chosen and refused otherwise, its checks run with
+ * the others, and docs/config.md lists it. Its keys' offsets point into the
+ * instance struct (for walls: into struct sph_wall_config's geom block,
+ * which the shapes share, so a plug-in key has no default). */
+struct config_check; /* a plug-in's view of the instance being checked */
+struct config_plugin {
+  const char *section;      /* "wall" */
+  const char *selector;     /* the enum key choosing it: "shape" */
+  const char *name;         /* its value: "circle" */
+  const struct config_key *keys;
+  int nkeys;
+  /* The plug-in's checks of one instance, after every key is read. */
+  void (*check)(struct config_check *ck, const void *instance);
+  /* Its geometry's extent at rest (the drive-out-of-the-domain check). */
+  void (*bounds)(const void *instance, double lo[2], double hi[2]);
+};
+/* Adds p to the schema (once; again is a no-op); returns the enum value
+ * that selects it. Aborts on a schema that cannot hold it (an internal
+ * error: too many keys, a name taken, a key with a default). */
+int config_register_plugin(const struct config_plugin *p);
+/* The plug-in of section `section` whose enum value is `id`, or NULL. */
+const struct config_plugin *config_plugin_of(const char *section, int id);
+
+/* What a plug-in's check may ask and say about its instance. */
+const struct sph_config *config_check_config(const struct config_check *ck);
+int config_check_key_given(struct config_check *ck, const char *key); /* with a valid value */
+int config_check_key_fine(struct config_check *ck, const char *key);  /* not invalid */
+/* A key of a plain section ([particles] spacing) is not invalid. */
+int config_check_global_key_fine(struct config_check *ck, const char *section, const char *key);
+void config_check_error(struct config_check *ck, const char *key, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+/* 1 if the domain is valid and (x, y) inside it (to round-off). */
+int config_check_inside(const struct config_check *ck, double x, double y);
+int config_check_domain_ok(const struct config_check *ck);
+/* The checks regions share: a box ordered and inside the domain; a
+ * polygon inside, with a non-zero area, not crossing itself. */
+void config_check_box(struct config_check *ck, const char *key, const double box[4]);
+void config_check_polygon(struct config_check *ck, const char *key, const double *v, int n);
 extern const struct config_preset config_presets[];
 extern const int config_npresets;
 

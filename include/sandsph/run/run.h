@@ -6,6 +6,10 @@
 #include "sandsph/io/output.h"
 #include "sandsph/state/sim.h"
 
+/* Registers the plug-ins that own config keys (the wall shapes) with the
+ * schema: first thing in any program that loads or documents a config. */
+void sandsph_register_plugins(void);
+
 /* Builds the particles of the scene and the decomposition. Input errors
  * are reported as file:line and make it return non-zero on every rank. */
 int simulation_init(struct sph_sim *s, const struct sph_config *cfg, MPI_Comm comm, int quiet);

@@ -115,6 +115,8 @@ struct sph_cadence {
   double wall_start, wall_last_ckpt, wall_last_snap; /* MPI_Wtime marks */
 };
 
+struct sph_sim;
+
 /* Stop requests and the control flags between steps (control/). */
 struct sph_control {
   volatile int stop_requested; /* signal or wall-time limit: checkpoint and stop */

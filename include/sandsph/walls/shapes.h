@@ -1,17 +1,18 @@
 /* Wall shapes: which particles a [wall.NAME] section makes and what the
- * rest of the code needs of its geometry. A shape is one file,
+ * rest of the code needs of its geometry. A shape is a plug-in: one file,
  * src/walls/shape_<name>.c, defining `const struct wall_shape
- * wall_shape_<name>`, one line in the table of src/walls/shapes.c, its
- * extern below, and in the config its enum value and fields (config.h),
- * its name and geometry keys (schema.c) and its checks (validate.c); the
- * list: docs/architecture.md, "Where a variant plugs in". */
+ * wall_shape_<name>` with its config part (its name, its keys into the
+ * wall's geom block, its checks and its extent: struct config_plugin) and
+ * its geometry below, and one line in the table of src/walls/shapes.c
+ * (and the file in src/meson.build). Nothing else names it: the schema,
+ * the checks and docs/config.md take it from the registration. */
 #ifndef SANDSPH_WALLS_SHAPES_H
 #define SANDSPH_WALLS_SHAPES_H
 
 #include "sandsph/state/sim.h"
 
 struct wall_shape {
-  int id; /* enum sph_shape */
+  struct config_plugin config; /* name, keys, checks, extent (config/config.h) */
   /* Lattice shapes: 2 if the lattice point (x, y) is inside the wall, 1
    * if it lies on the wall's boundary (within a millionth of the spacing
    * dx: a lattice point computed as (i + 1/2) dx rounds to either side of
@@ -28,10 +29,11 @@ struct wall_shape {
   void (*setup)(const struct sph_config *c, const struct sph_wall_config *w, struct sph_wall *rw);
 };
 
-/* The shape of an enum sph_shape (NULL if it is not a wall shape). */
+/* Registers every shape with the config schema (before any config is
+ * loaded; again is a no-op). Their ids are their places in the table. */
+void walls_register_shapes(void);
+/* The shape of a [wall.NAME] shape value (NULL if none). */
 const struct wall_shape *wall_shape_of(int id);
 
-extern const struct wall_shape wall_shape_box, wall_shape_segment, wall_shape_polygon,
-    wall_shape_circle;
 
 #endif

@@ -34,15 +34,21 @@ import exits  # tests/: exit codes, signal deaths
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "reliability"))
 import rellib  # noqa: E402
 
-# indices in the checkpoint's "state" attribute (enum in src/io/checkpoint.c)
-C_STAGE, C_TOTAL_STEPS, C_NSNAP, C_SERIES_ROWS = 0, 2, 14, 17
+def ckpt_entries(path):
+    """The checkpoint's scalar run state by name (its "state" attribute,
+    named by "state_names": src/io/checkpoint.c)."""
+    with h5py.File(path, "r") as f:
+        st = f.attrs["state"]
+        names = f.attrs["state_names"]
+    names = (names.decode() if isinstance(names, bytes) else str(names)).strip(",").split(",")
+    return dict(zip(names, (float(v) for v in st)))
 
 
 def ckpt_state(path):
     """(stage, step, snapshots written, series rows) stored in a checkpoint."""
-    with h5py.File(path, "r") as f:
-        st = f.attrs["state"]
-        return int(st[C_STAGE]), int(st[C_TOTAL_STEPS]), int(st[C_NSNAP]), int(st[C_SERIES_ROWS])
+    e = ckpt_entries(path)
+    return (int(e["stage"]), int(e["total_steps"]), int(e["snapshots_written"]),
+            int(e["series_rows"]))
 
 
 def newest_checkpoint(d):

@@ -27,12 +27,26 @@
 
 #define CKPT_FORMAT "sandsph-checkpoint-1"
 
-/* Scalar state, stored as one double array (exact for the integers used). */
+/* Scalar state, stored as one double array (exact for the integers used),
+ * with its entry names in the attribute "state_names" (for tools and the
+ * tests: tests/restartcheck.py reads the entries by name). New entries go
+ * at the end: an older file holds fewer. */
+#define CKPT_STATE(X)                                                                          \
+  X(STAGE, stage) X(STEP, step) X(TOTAL_STEPS, total_steps) X(TIME, time) X(DT, dt)           \
+  X(VMAX, v_max) X(AMAX, a_max) X(DAMPING, damping) X(SHORTENING, shortening)                 \
+  X(REBUILDS, rebuilds) X(REBALANCES, rebalances) X(MIGRATED, migrated)                       \
+  X(NEXT_SH, next_snap_shortening) X(NEXT_T, next_snap_time) X(NSNAP, snapshots_written)      \
+  X(NEXT_CKPT_T, next_ckpt_time) X(NRANKS, nranks) X(SERIES_ROWS, series_rows)                \
+  X(SETTLING, settling)
 enum {
-  C_STAGE, C_STEP, C_TOTAL_STEPS, C_TIME, C_DT, C_VMAX, C_AMAX, C_DAMPING, C_SHORTENING,
-  C_REBUILDS, C_REBALANCES, C_MIGRATED, C_NEXT_SH, C_NEXT_T, C_NSNAP, C_NEXT_CKPT_T,
-  C_NRANKS, C_SERIES_ROWS, C_SETTLING, C_COUNT
+#define STATE_ENUM(id, name) C_##id,
+  CKPT_STATE(STATE_ENUM)
+#undef STATE_ENUM
+  C_COUNT
 };
+#define STATE_NAME(id, name) #name ","
+static const char state_names[] = CKPT_STATE(STATE_NAME);
+#undef STATE_NAME
 
 /* A checksum of the scalar state (the columns carry HDF5's Fletcher32). */
 static unsigned long long state_checksum(const double *v, int n) {
@@ -207,6 +221,7 @@ int checkpoint_write(struct sph_sim *s, const char *run_dir, const char *config_
     H5Sclose(sp);
     const unsigned long long sum = state_checksum(st, C_COUNT);
     ok = ok && !h5_attr_scalar_write(file, "state_checksum", H5T_STD_U64LE, H5T_NATIVE_ULLONG, &sum);
+    ok = ok && !h5_attr_string_write(file, "state_names", state_names);
     ok = ok && !h5_attr_string_write(file, "format", CKPT_FORMAT);
     ok = ok && !h5_attr_string_write(file, "version", SANDSPH_GIT_VERSION);
     ok = ok && !h5_attr_string_write(file, "config", config_text ? config_text : "");

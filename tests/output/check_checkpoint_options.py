@@ -26,6 +26,8 @@ import tempfile
 
 import h5py
 
+import restartcheck  # tests/: the checkpoint state by name
+
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "physics"))
 import isolated  # noqa: E402  tests/: a private Open MPI session directory per launch
 import scenelib  # noqa: E402
@@ -56,10 +58,8 @@ def ckpts(out):
 
 
 def step_of(path):
-    """The total step count in a checkpoint's state attribute (C_TOTAL_STEPS
-    = 2 of src/io/checkpoint.c, format sandsph-checkpoint-1)."""
-    with h5py.File(path, "r") as f:
-        return int(f.attrs["state"][2])
+    """The total step count in a checkpoint's state (by name: restartcheck)."""
+    return int(restartcheck.ckpt_entries(path)["total_steps"])
 
 
 # keep

@@ -180,6 +180,18 @@ static void check_full(const char *path) {
   free(c);
 }
 
+/* docs/config.md as config_write_reference writes it (malloc'ed). */
+static char *reference_text(void) {
+  FILE *f = tmpfile();
+  config_write_reference(f);
+  long n = ftell(f);
+  char *ref = sph_malloc((size_t)n + 1);
+  rewind(f);
+  ref[fread(ref, 1, (size_t)n, f)] = '\0';
+  fclose(f);
+  return ref;
+}
+
 /* A wall shape the config module has never heard of, registered as a
  * plug-in here (issue 25: a shape is one file and one registration): its
  * name becomes a value of [wall] shape, its key is required when chosen,
@@ -227,13 +239,7 @@ static void check_plugin(void) {
   snprintf(text, sizeof text, "%sshape = box\nbox = 0 0.01 0.1 0.2\nprobe_size = 0.05\n",
            probe_scene);
   CHECK(config_load_text(c, text, "probe", quiet) != 0); /* and refused for a box */
-  FILE *f = tmpfile();
-  config_write_reference(f);
-  long n = ftell(f);
-  char *ref = sph_malloc((size_t)n + 1);
-  rewind(f);
-  ref[fread(ref, 1, (size_t)n, f)] = '\0';
-  fclose(f);
+  char *ref = reference_text();
   CHECK(strstr(ref, "`probe_size`") && strstr(ref, "`probe`")); /* documented */
   free(ref);
   fclose(quiet);
@@ -251,13 +257,7 @@ int main(int argc, char **argv) {
   for (int i = 1; i < argc; i++) check_roundtrip(argv[i]);
   check_plugin(); /* last: it adds a shape to the schema */
   /* The reference documents every section. */
-  FILE *f = tmpfile();
-  config_write_reference(f);
-  long n = ftell(f);
-  char *ref = sph_malloc((size_t)n + 1);
-  rewind(f);
-  ref[fread(ref, 1, (size_t)n, f)] = '\0';
-  fclose(f);
+  char *ref = reference_text();
   for (int s = 0; s < config_nsections; s++) {
     char h[96];
     snprintf(h, sizeof h, "## [%s", config_sections[s].name);

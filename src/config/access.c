@@ -131,3 +131,12 @@ int cfg_label_resolve(const struct sph_config *cfg, const char *label,
   return *inst >= 0 ? 0 : -1;
 }
 
+
+void config_constitutive_input(const struct sph_material_config *mc,
+                               struct constitutive_input *in) {
+  memset(in, 0, sizeof *in);
+  in->young = mc->young, in->poisson = mc->poisson;
+  in->friction = mc->friction, in->dilation = mc->dilation;
+  in->cohesion = mc->cohesion, in->dp_match = mc->dp_match;
+  for (int k = 0; k < CONSTITUTIVE_KEYS_MAX; k++) in->par[k] = mc->model_par[k];
+}

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "sandsph/core/error.h"
+#include "internal.h"
 
 #define CFG(f) offsetof(struct sph_config, f)
 #define MAT(f) offsetof(struct sph_material_config, f)
@@ -357,7 +358,8 @@ static const struct config_key checkpoint_keys[] = {
      .offset = CFG(ckpt_keep), .doc = "checkpoints kept; older ones are removed"},
 };
 
-static const struct config_key material_keys[] = {
+/* The keys every material has; each model adds its own (config_register_models). */
+static struct config_key material_keys[SPH_CONFIG_MAX_SECTION_KEYS] = {
     {.name = "density", DOUBLE, .unit = "kg/m^3", .def = "1560", IN_OC(0, 1e5),
      .offset = MAT(density), .doc = "bulk density rho0"},
     {.name = "young", DOUBLE, .unit = "Pa", .def = "5e6", GT(0),
@@ -375,8 +377,9 @@ static const struct config_key material_keys[] = {
      .doc = "constitutive model (src/constitutive/): drucker_prager (elastic-perfectly "
             "plastic, the paper's), drucker_prager_softening (friction and cohesion fall "
             "linearly with the plastic strain eps_p from friction, cohesion to "
-            "friction_residual, cohesion_residual between softening_start and softening_end) "
-            "or elastic (linear, ignores friction, dilation, cohesion)"},
+            "friction_residual, cohesion_residual between softening_start and softening_end: "
+            "its own keys, below) or elastic (linear, ignores friction, dilation, cohesion). "
+            "A model's own keys come from its file (struct constitutive_model keys)"},
     {.name = "dp_match", ENUM(dp_match_names), .unit = "", .def = "plane_strain",
      .offset = MAT(dp_match),
      .doc = "how the Drucker-Prager cone is fitted to Mohr-Coulomb: plane_strain (the "
@@ -384,22 +387,8 @@ static const struct config_key material_keys[] = {
             "in-plane, 26.9 deg on a psi = 0 band for phi = 32), plane_strain_flow (the "
             "plane-strain flow state meets phi for the chosen psi; = plane_strain at psi = "
             "phi), compression_cone (triaxial outer cone)"},
-    {.name = "friction_residual", DOUBLE, .unit = "deg", .def = "27", IN(0, 89),
-     .offset = MAT(friction_residual),
-     .doc = "drucker_prager_softening: friction angle once eps_p >= softening_end, <= "
-            "friction (Buiter et al. 2016 sand: 36 -> 31)"},
-    {.name = "cohesion_residual", DOUBLE, .unit = "Pa", .def = "10", GE(0),
-     .offset = MAT(cohesion_residual),
-     .doc = "drucker_prager_softening: cohesion once eps_p >= softening_end, <= cohesion"},
-    {.name = "softening_start", DOUBLE, .unit = "", .def = "0.5", GE(0),
-     .offset = MAT(softening_start),
-     .doc = "drucker_prager_softening: accumulated plastic strain eps_p (sum of ||deps^p||, "
-            "tensor norm) where softening starts; peak strength below"},
-    {.name = "softening_end", DOUBLE, .unit = "", .def = "1", GT(0),
-     .offset = MAT(softening_end),
-     .doc = "drucker_prager_softening: plastic strain where the residual strength is "
-            "reached, > softening_start"},
 };
+enum { material_common_keys = 8 }; /* the entries above (checked by config_register_models) */
 
 static const struct config_key region_keys[] = {
     {.name = "material", STRING(SPH_NAME_MAX), .unit = "", .def = NULL,
@@ -487,10 +476,14 @@ struct config_section config_sections[] = {
     PLAIN("checkpoint", checkpoint_keys, "Complete state for exact continuation "
           "(`sandsph run SCENE --restart DIR_OR_FILE`), written atomically into "
           "<output>/checkpoints; SIGTERM, SIGINT and SIGUSR1 also write one and stop."),
-    INSTANCE("material", materials, nmaterials, struct sph_material_config,
-             SPH_MAX_MATERIALS, material_keys,
-             "One section per material, e.g. [material.sand]; regions name "
-             "it. The defaults are the quartz sand of Table 1."),
+    {.name = "material", .instance = 1, .max_instances = SPH_MAX_MATERIALS,
+     .array_offset = CFG(materials), .count_offset = CFG(nmaterials),
+     .stride = sizeof(struct sph_material_config),
+     .name_offset = offsetof(struct sph_material_config, name),
+     .line_offset = offsetof(struct sph_material_config, line), .keys = material_keys,
+     .nkeys = material_common_keys, /* + the models' own keys (config_register_models) */
+     .doc = "One section per material, e.g. [material.sand]; regions name "
+            "it. The defaults are the quartz sand of Table 1."},
     INSTANCE("region", regions, nregions, struct sph_region_config,
              SPH_MAX_REGIONS, region_keys,
              "Soil particles on the lattice inside a shape, e.g. [region.layer1]. "
@@ -514,7 +507,7 @@ _Static_assert(NKEYS(run_keys) <= SPH_CONFIG_MAX_SECTION_KEYS &&
                    NKEYS(sph_keys) <= SPH_CONFIG_MAX_SECTION_KEYS &&
                    NKEYS(geostatic_keys) <= SPH_CONFIG_MAX_SECTION_KEYS &&
                    NKEYS(output_keys) <= SPH_CONFIG_MAX_SECTION_KEYS &&
-                   NKEYS(material_keys) <= SPH_CONFIG_MAX_SECTION_KEYS &&
+                   material_common_keys <= SPH_CONFIG_MAX_SECTION_KEYS &&
                    NKEYS(region_keys) <= SPH_CONFIG_MAX_SECTION_KEYS &&
                    wall_common_keys <= SPH_CONFIG_MAX_SECTION_KEYS,
                "raise SPH_CONFIG_MAX_SECTION_KEYS");
@@ -580,4 +573,35 @@ const struct config_plugin *config_plugin_of(const char *section, int id) {
   for (int i = 0, n = 0; i < nplugins; i++)
     if (!strcmp(plugins[i]->section, section) && n++ == id) return plugins[i];
   return NULL;
+}
+
+/* Each constitutive model's own keys, into the [material] section:
+ * required when `model = <name>`, refused otherwise; their values are
+ * stored in struct sph_material_config.model_par (the model's layout). */
+void config_register_models(void) {
+  static int done;
+  if (done) return;
+  done = 1;
+  struct config_section *sec = &config_sections[cfg_section_index("material")];
+  if (sec->keys != material_keys || !material_keys[material_common_keys - 1].name ||
+      material_keys[material_common_keys].name)
+    sph_error("schema: [material] is not laid out for the models' keys");
+  for (int m = 0; m < constitutive_nmodels; m++) {
+    const struct constitutive_model *mod = constitutive_model(m);
+    for (int k = 0; k < mod->nkeys; k++) {
+      struct config_key key = mod->keys[k];
+      for (int j = 0; j < sec->nkeys; j++)
+        if (!strcmp(sec->keys[j].name, key.name))
+          sph_error("model %s: key %s is already a key of [material]", mod->name, key.name);
+      if (sec->nkeys == SPH_CONFIG_MAX_SECTION_KEYS || key.def ||
+          key.type != config_type_double ||
+          key.offset + sizeof(double) > sizeof((struct sph_material_config *)0)->model_par)
+        sph_error("model %s: key %s: too many keys, a default, not a number, or past "
+                  "CONSTITUTIVE_KEYS_MAX", mod->name, key.name);
+      key.offset += offsetof(struct sph_material_config, model_par);
+      key.when_key = "model";
+      key.when_value = mod->name;
+      material_keys[sec->nkeys++] = key;
+    }
+  }
 }

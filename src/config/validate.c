@@ -252,26 +252,20 @@ void cfg_load_check_consistency(struct load_state *st) {
       cfg_load_key_error(st, smat, i, "dilation",
                      "must not exceed friction (%g deg), got %g", m->friction,
                      m->dilation);
-    /* softening keys: checked only for the model that reads them (other
-     * models ignore them; the resolved config lists them for every
-     * material, so they must stay accepted there) */
-    if (!(key_fine(st, smat, i, "model") && m->model == constitutive_drucker_prager_softening))
-      continue;
-    if (key_fine(st, smat, i, "friction_residual") && key_fine(st, smat, i, "friction") &&
-        m->friction_residual > m->friction)
-      cfg_load_key_error(st, smat, i, "friction_residual",
-                         "must not exceed friction (%g deg, the peak), got %g", m->friction,
-                         m->friction_residual);
-    if (key_fine(st, smat, i, "cohesion_residual") && key_fine(st, smat, i, "cohesion") &&
-        m->cohesion_residual > m->cohesion)
-      cfg_load_key_error(st, smat, i, "cohesion_residual",
-                         "must not exceed cohesion (%g Pa, the peak), got %g", m->cohesion,
-                         m->cohesion_residual);
-    if (key_fine(st, smat, i, "softening_start") && key_fine(st, smat, i, "softening_end") &&
-        !(m->softening_start < m->softening_end))
-      cfg_load_key_error(st, smat, i, "softening_end",
-                         "must be greater than softening_start (%g), got %g",
-                         m->softening_start, m->softening_end);
+    /* the model's own checks of its keys (constitutive/<model>.c) */
+    const struct constitutive_model *mod = key_fine(st, smat, i, "model")
+                                               ? constitutive_model(m->model) : NULL;
+    int own_fine = 1;
+    for (int k = 0; mod && k < mod->nkeys; k++)
+      own_fine &= key_given(st, smat, i, mod->keys[k].name);
+    if (mod && mod->check && own_fine && key_fine(st, smat, i, "friction") &&
+        key_fine(st, smat, i, "cohesion")) {
+      struct constitutive_input in;
+      char msg[512];
+      config_constitutive_input(m, &in);
+      const char *bad = mod->check(&in, msg, sizeof msg);
+      if (bad) cfg_load_key_error(st, smat, i, bad, "%s", msg);
+    }
   }
 
   if (cfg->nregions == 0)

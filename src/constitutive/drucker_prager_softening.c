@@ -31,9 +31,54 @@
  * update lane by lane for this model. The state variable is p->eps_p (a
  * per-model state-variable mechanism is a later step of issue 25). */
 #include <math.h>
+#include <stddef.h>
+#include <stdio.h>
 
 #include "sandsph/constitutive/drucker_prager.h"
 #include "sandsph/constitutive/model.h"
+
+/* Its own keys, required with `model = drucker_prager_softening`, stored in
+ * constitutive_input.par in this order (no defaults: the strength it
+ * softens to and the strain range are the scene's to state). */
+enum { K_FRICTION_RESIDUAL, K_COHESION_RESIDUAL, K_START, K_END, K_COUNT };
+#define PAR(k) ((k) * sizeof(double))
+static const struct config_key dps_keys[K_COUNT] = {
+    {.name = "friction_residual", .type = config_type_double, .unit = "deg",
+     .bounds = config_has_min | config_has_max, .min = 0, .max = 89,
+     .offset = PAR(K_FRICTION_RESIDUAL),
+     .doc = "drucker_prager_softening: friction angle once eps_p >= softening_end, <= "
+            "friction (Buiter et al. 2016 sand: 36 -> 31)"},
+    {.name = "cohesion_residual", .type = config_type_double, .unit = "Pa",
+     .bounds = config_has_min, .min = 0, .offset = PAR(K_COHESION_RESIDUAL),
+     .doc = "drucker_prager_softening: cohesion once eps_p >= softening_end, <= cohesion"},
+    {.name = "softening_start", .type = config_type_double, .unit = "",
+     .bounds = config_has_min, .min = 0, .offset = PAR(K_START),
+     .doc = "drucker_prager_softening: accumulated plastic strain eps_p (sum of ||deps^p||, "
+            "tensor norm) where softening starts; peak strength below"},
+    {.name = "softening_end", .type = config_type_double, .unit = "",
+     .bounds = config_has_min | config_min_open, .min = 0, .offset = PAR(K_END),
+     .doc = "drucker_prager_softening: plastic strain where the residual strength is "
+            "reached, > softening_start"},
+};
+
+static const char *dps_check(const struct constitutive_input *in, char *msg, size_t n) {
+  const double *v = in->par;
+  if (v[K_FRICTION_RESIDUAL] > in->friction) {
+    snprintf(msg, n, "must not exceed friction (%g deg, the peak), got %g", in->friction,
+             v[K_FRICTION_RESIDUAL]);
+    return "friction_residual";
+  }
+  if (v[K_COHESION_RESIDUAL] > in->cohesion) {
+    snprintf(msg, n, "must not exceed cohesion (%g Pa, the peak), got %g", in->cohesion,
+             v[K_COHESION_RESIDUAL]);
+    return "cohesion_residual";
+  }
+  if (!(v[K_START] < v[K_END])) {
+    snprintf(msg, n, "must be greater than softening_start (%g), got %g", v[K_START], v[K_END]);
+    return "softening_end";
+  }
+  return NULL;
+}
 
 /* The layout of constitutive_params.v */
 struct dps_params {
@@ -58,12 +103,12 @@ static void dps_init(struct constitutive_params *par, const struct constitutive_
   q->young = in->young;
   q->poisson = in->poisson;
   q->phi0 = in->friction;
-  q->phi1 = in->friction_residual;
+  q->phi1 = in->par[K_FRICTION_RESIDUAL];
   q->psi = in->dilation;
   q->c0 = in->cohesion;
-  q->c1 = in->cohesion_residual;
-  q->e0 = in->softening_start;
-  q->e1 = in->softening_end;
+  q->c1 = in->par[K_COHESION_RESIDUAL];
+  q->e0 = in->par[K_START];
+  q->e1 = in->par[K_END];
   q->match = in->dp_match;
   dps_fit(&q->peak, q, q->phi0, q->c0);
   dps_fit(&q->residual, q, q->phi1, q->c1);
@@ -87,5 +132,5 @@ static int dps_update(const struct constitutive_params *par, double sig[6], cons
 }
 
 const struct constitutive_model constitutive_model_drucker_prager_softening = {
-    .name = "drucker_prager_softening", .init = dps_init, .moduli = dps_moduli,
-    .update = dps_update};
+    .name = "drucker_prager_softening", .keys = dps_keys, .nkeys = K_COUNT,
+    .check = dps_check, .init = dps_init, .moduli = dps_moduli, .update = dps_update};

@@ -16,7 +16,10 @@
 #include "sandsph/time/integrator.h"
 #include "sandsph/walls/walls.h"
 
-void sandsph_register_plugins(void) { walls_register_shapes(); }
+void sandsph_register_plugins(void) {
+  config_register_models();
+  walls_register_shapes();
+}
 
 int simulation_init(struct sph_sim *s, const struct sph_config *cfg, MPI_Comm comm, int quiet) {
   memset(s, 0, sizeof *s);
@@ -31,13 +34,8 @@ int simulation_init(struct sph_sim *s, const struct sph_config *cfg, MPI_Comm co
   for (int m = 0; m < cfg->nmaterials; m++) {
     const struct sph_material_config *mc = &cfg->materials[m];
     struct sph_material *mat = &s->mat[m];
-    const struct constitutive_input in = {.young = mc->young, .poisson = mc->poisson,
-                                          .friction = mc->friction, .dilation = mc->dilation,
-                                          .cohesion = mc->cohesion, .dp_match = mc->dp_match,
-                                          .friction_residual = mc->friction_residual,
-                                          .cohesion_residual = mc->cohesion_residual,
-                                          .softening_start = mc->softening_start,
-                                          .softening_end = mc->softening_end};
+    struct constitutive_input in;
+    config_constitutive_input(mc, &in);
     mat->model = constitutive_model(mc->model);
     if (!mat->model) sph_error("material %s: unknown constitutive model %d", mc->name, mc->model);
     mat->model->init(&mat->par, &in);

@@ -13,6 +13,7 @@
  * seen too. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "sandsph/constitutive/drucker_prager.h"
@@ -55,6 +56,18 @@ static int same_as_dp(const struct constitutive_model *m, const struct constitut
   return same;
 }
 
+/* Sets the model's own key `name` in in->par, where its key says. */
+static void own_key(struct constitutive_input *in, const struct constitutive_model *m,
+                    const char *name, double v) {
+  for (int k = 0; k < m->nkeys; k++)
+    if (!strcmp(m->keys[k].name, name)) {
+      in->par[m->keys[k].offset / sizeof(double)] = v;
+      return;
+    }
+  printf("FAIL: the model has no key %s\n", name);
+  exit(1);
+}
+
 int main(void) {
   const char *match_name[3] = {"plane_strain", "compression_cone", "plane_strain_flow"};
   const double phi0 = 36, phi1 = 31, c0 = 30, c1 = 5, e0 = 0.5, e1 = 1.0;
@@ -67,10 +80,12 @@ int main(void) {
     for (int pk = 0; pk < 2; pk++) {
       /* psi = 0 (the wedge benchmarks), and psi = 34 > phi1: capped */
       const double psi = pk ? 34.0 : 0.0;
-      const struct constitutive_input in = {
-          .young = 5e6, .poisson = 0.3, .friction = phi0, .dilation = psi, .cohesion = c0,
-          .dp_match = match, .friction_residual = phi1, .cohesion_residual = c1,
-          .softening_start = e0, .softening_end = e1};
+      struct constitutive_input in = {.young = 5e6, .poisson = 0.3, .friction = phi0,
+                                      .dilation = psi, .cohesion = c0, .dp_match = match};
+      own_key(&in, m, "friction_residual", phi1);
+      own_key(&in, m, "cohesion_residual", c1);
+      own_key(&in, m, "softening_start", e0);
+      own_key(&in, m, "softening_end", e1);
       printf("%s, psi = %g\n", match_name[match], psi);
       struct constitutive_params par;
       m->init(&par, &in);

@@ -8,6 +8,7 @@
 
 #include "sandsph/constitutive/drucker_prager.h"
 #include "sandsph/constitutive/model.h"
+#include "sandsph/core/keys.h"
 #include "sandsph/core/named.h"
 #include "sandsph/kernel/kernel.h"
 
@@ -64,10 +65,7 @@ struct sph_material_config {
   double cohesion;    /* Pa */
   int model;          /* enum constitutive_model_id */
   int dp_match;       /* enum sph_dp_match */
-  double friction_residual;  /* deg, drucker_prager_softening */
-  double cohesion_residual;  /* Pa, drucker_prager_softening */
-  double softening_start;    /* plastic strain, drucker_prager_softening */
-  double softening_end;      /* plastic strain, drucker_prager_softening */
+  double model_par[CONSTITUTIVE_KEYS_MAX]; /* the model's own keys (constitutive/model.h) */
 };
 
 /* [region.NAME]: soil particles on the lattice inside the shape */
@@ -257,52 +255,18 @@ void config_report(const struct sph_config *cfg, int line, const char *section,
 int config_key_line(const struct sph_config *cfg, const char *section,
                     const char *key);
 
+/* What a constitutive model reads of a [material.NAME] section (its own
+ * keys' values included): the one place a model's input is made. */
+void config_constitutive_input(const struct sph_material_config *mc,
+                               struct constitutive_input *in);
+
 /* Material helpers: index into cfg->materials, -1 if there is none. */
 int config_find_material(const struct sph_config *cfg, const char *name);
 
 /* ---- The schema (src/config/schema.c), read by config.c and by tools that
  * describe the input. Every key of every section is one config_key. ---- */
 
-enum config_type {
-  config_type_double = 0,
-  config_type_int = 1,    /* stored as int */
-  config_type_long = 2,   /* stored as long */
-  config_type_bool = 3,   /* stored as int 0/1 */
-  config_type_string = 4, /* char[size] */
-  config_type_enum = 5,   /* stored as int, values from `enums` */
-  config_type_list = 6    /* double[], fixed `count` or variable */
-};
-
-/* Bits of config_key.bounds */
-enum config_bound {
-  config_has_min = 1,
-  config_has_max = 2,
-  config_min_open = 4, /* min excluded */
-  config_max_open = 8  /* max excluded */
-};
-
-/* Allowed values of an enum key: a registry's table (core/named.h). */
-#define config_enum_name sph_named
-
-struct config_key {
-  const char *name;
-  enum config_type type;
-  const char *unit;         /* "" for dimensionless */
-  const char *def;          /* default as written in a file; NULL: required */
-  const char *def_doc;      /* default as documented, when not `def` */
-  const char *when_key;     /* required iff key `when_key` ... */
-  const char *when_value;   /* ... has enum value `when_value`; else not allowed */
-  unsigned bounds;          /* enum config_bound bits */
-  double min, max;
-  size_t offset;            /* into struct sph_config or the instance struct */
-  size_t size;              /* string: capacity including the NUL */
-  const struct config_enum_name *enums; /* enum: terminated by a NULL name */
-  int count;                /* list: fixed number of values; 0 = variable */
-  int min_count, max_count; /* variable list: number of values */
-  int group;                /* variable list: values per item (x y = 2) */
-  size_t count_offset;      /* variable list: int receiving nvalues / group */
-  const char *doc;
-};
+/* enum config_type, enum config_bound, struct config_key: core/keys.h */
 
 struct config_section {
   const char *name;         /* "run", or the prefix of [material.NAME] */
@@ -354,6 +318,9 @@ struct config_plugin {
  * that selects it. Aborts on a schema that cannot hold it (an internal
  * error: too many keys, a name taken, a key with a default). */
 int config_register_plugin(const struct config_plugin *p);
+/* Adds every constitutive model's own keys to [material] (once; the models
+ * are below config, so the schema takes them from their registry). */
+void config_register_models(void);
 /* The plug-in of section `section` whose enum value is `id`, or NULL. */
 const struct config_plugin *config_plugin_of(const char *section, int id);
 

@@ -11,6 +11,9 @@
 #ifndef SANDSPH_CONSTITUTIVE_MODEL_H
 #define SANDSPH_CONSTITUTIVE_MODEL_H
 
+#include <stddef.h>
+
+#include "sandsph/core/keys.h"
 #include "sandsph/core/named.h"
 
 /* The registry, in the order of enum constitutive_model_id. */
@@ -23,17 +26,18 @@ enum constitutive_model_id {
   constitutive_nmodels
 };
 
+/* Doubles of a model's own [material] keys. */
+#define CONSTITUTIVE_KEYS_MAX 8
+
 /* The material keys of [material.NAME] a model may read. */
 struct constitutive_input {
   double young, poisson;      /* Pa, - */
   double friction, dilation;  /* deg */
   double cohesion;            /* Pa */
   int dp_match;               /* enum dp_match */
-  /* drucker_prager_softening: residual strength and the plastic-strain
-   * range over which friction and cohesion fall to it */
-  double friction_residual;   /* deg */
-  double cohesion_residual;   /* Pa */
-  double softening_start, softening_end; /* accumulated plastic strain, - */
+  /* the values of the model's own keys (struct constitutive_model keys),
+   * in the layout its keys' offsets give */
+  double par[CONSTITUTIVE_KEYS_MAX];
 };
 
 /* Parameters of one material, in the model's own layout. */
@@ -48,6 +52,14 @@ enum constitutive_state { constitutive_elastic_state = 0, constitutive_plastic_c
 
 struct constitutive_model {
   const char *name;
+  /* The model's own [material.NAME] keys (none: NULL, 0), each a double at
+   * `offset` bytes into constitutive_input.par; the schema adds them
+   * (config/schema.c), required when `model = <name>`, refused otherwise. */
+  const struct config_key *keys;
+  int nkeys;
+  /* Checks the values of its keys with the common ones (NULL: none): NULL
+   * if fine, else the key at fault, with the reason in msg. */
+  const char *(*check)(const struct constitutive_input *in, char *msg, size_t n);
   /* Fills par from the keys; the keys were range-checked by the config. */
   void (*init)(struct constitutive_params *par, const struct constitutive_input *in);
   /* Bulk and shear moduli of the elastic part (time step, viscosity, K0,

@@ -313,7 +313,18 @@ void cfg_load_check_consistency(struct load_state *st) {
   double cp_min = INFINITY;
   for (int i = 0; i < cfg->nmaterials; i++) {
     const struct sph_material_config *m = &cfg->materials[i];
-    const double M = m->young * (1 - m->poisson) / ((1 + m->poisson) * (1 - 2 * m->poisson));
+    if (!key_fine(st, smat, i, "model") || !key_fine(st, smat, i, "young") ||
+        !key_fine(st, smat, i, "poisson"))
+      continue;
+    /* the P-wave modulus K + 4G/3 through the model, as the run takes it */
+    const struct constitutive_model *mod = constitutive_model(m->model);
+    struct constitutive_input in;
+    struct constitutive_params par;
+    double K = 0, G = 0;
+    config_constitutive_input(m, &in);
+    mod->init(&par, &in);
+    mod->moduli(&par, &K, &G);
+    const double M = K + 4.0 * G / 3.0;
     if (m->density > 0 && M > 0 && sqrt(M / m->density) < cp_min) cp_min = sqrt(M / m->density);
   }
   for (int i = 0; i < cfg->nwalls; i++) {

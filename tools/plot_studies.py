@@ -50,7 +50,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("kind", choices=("slope", "thrusts", "calibration", "taper", "panels", "table"))
     ap.add_argument("run_dirs", nargs="+")
-    ap.add_argument("--out", help="PNG path (default study_<kind>.png)")
+    ap.add_argument("--out", help="figure path, .png or .pdf (default study_<kind>.png)")
     ap.add_argument("--labels", help="comma-separated legend names, one per run")
     ap.add_argument("--phi-b", type=float, nargs="+", help="basal friction(s) for the critical taper "
                     "lines (default: each run's summary.json phi_b)")

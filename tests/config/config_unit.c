@@ -41,15 +41,20 @@ static void config_neutralise(struct sph_config *c) {
   for (int i = 0; i < SPH_MAX_WALLS; i++) c->walls[i].line = 0;
 }
 
-static char *text_resolved(const struct sph_config *cfg) {
-  FILE *f = tmpfile();
-  CHECK(config_write_resolved(cfg, f) == 0);
+/* What was written to the temporary file f (malloc'ed); closes f. */
+static char *read_back(FILE *f) {
   long n = ftell(f);
   char *buf = sph_malloc((size_t)n + 1);
   rewind(f);
   buf[fread(buf, 1, (size_t)n, f)] = '\0';
   fclose(f);
   return buf;
+}
+
+static char *text_resolved(const struct sph_config *cfg) {
+  FILE *f = tmpfile();
+  CHECK(config_write_resolved(cfg, f) == 0);
+  return read_back(f);
 }
 
 /* load -> write -> load: same struct and the same text again. */
@@ -184,12 +189,7 @@ static void check_full(const char *path) {
 static char *reference_text(void) {
   FILE *f = tmpfile();
   config_write_reference(f);
-  long n = ftell(f);
-  char *ref = sph_malloc((size_t)n + 1);
-  rewind(f);
-  ref[fread(ref, 1, (size_t)n, f)] = '\0';
-  fclose(f);
-  return ref;
+  return read_back(f);
 }
 
 /* A wall shape the config module has never heard of, registered as a

@@ -231,8 +231,14 @@ static const struct config_key parallel_keys[] = {
             "0 = keep the initial split"},
     {.name = "task_blocks", INT, .unit = "", .def = "0", IN(0, 4096),
      .offset = CFG(task_blocks),
-     .doc = "blocks of cell columns per rank, each owned by one thread for every pass; 0 = "
-            "4 per thread, at least one column each"},
+     .doc = "task blocks per rank: runs of owned cells of about equal measured cost, each "
+            "more than a cell column long (so that a block touches only the two beside it); "
+            "0 = 4 per thread"},
+    {.name = "trace_steps", INT, .unit = "steps", .def = "0", IN(0, 100000),
+     .offset = CFG(trace_steps),
+     .doc = "record every task (thread, phase, block, start, end) of this many push steps "
+            "from the push's 10th step into tasks.rank<R>.csv of the run directory, for "
+            "tools/plot_tasks.py; 0 = off"},
 };
 
 /* [geostatic] method: without hypre at build time `implicit` is not a

@@ -1,5 +1,6 @@
 /* Which rank owns which columns of cells: contiguous slabs along x (the
- * long axis of a sandbox) with equal measured cost. A recursive bisection
+ * long axis of a sandbox) with equal measured cost (the seconds of the
+ * step's tasks per cell). A recursive bisection
  * or graph partitioner would replace decomposition_split alone. */
 #include <math.h>
 #include <string.h>
@@ -31,16 +32,28 @@ void decomposition_split(const double *cost, int ncol, int nranks, int *bounds) 
   bounds[nranks] = ncol;
 }
 
-/* Measured cost per column: owned particles (soil weighs more: it runs the
- * full momentum loop, walls only the extrapolation). Reduced in a fixed
- * order so every rank computes the same split. */
+/* Cost per column: the seconds the step's tasks measured for its cells
+ * (parallel/step.c, smoothed over steps) where every rank has measured its
+ * present columns, else the owned particles (soil weighs more: it runs the
+ * full momentum loop, walls only the extrapolation). Each column is owned
+ * by one rank and the others add 0, so the sum is exact in any order and
+ * every rank computes the same split. */
 static void column_costs(struct sph_sim *s, double *cost) {
-  int ncx = s->grid.ncx;
+  const struct sph_grid *g = &s->grid;
+  const struct sph_tasks *tk = &s->par.tasks;
+  int ncx = g->ncx;
   double *local = sph_calloc(ncx, sizeof(double));
-  const struct sph_particles *p = &s->p;
-  for (size_t i = sim_owned_begin(s); i < sim_owned_end(s); i++)
-    local[grid_column_of(&s->grid, p->x[0][i])] += p->kind[i] == sph_kind_soil ? 1.0 : 0.3;
-  MPI_Allreduce(local, cost, ncx, MPI_DOUBLE, MPI_SUM, s->comm); /* integer-valued: exact */
+  int measured = tk->cost_ncells == g->ncells && tk->cost_col_lo == g->col_lo;
+  MPI_Allreduce(MPI_IN_PLACE, &measured, 1, MPI_INT, MPI_MIN, s->comm);
+  if (measured) {
+    for (int c = g->ncy; c < g->ncells - g->ncy; c++)
+      local[g->col_lo + c / g->ncy - 1] += tk->cell_cost[c];
+  } else {
+    const struct sph_particles *p = &s->p;
+    for (size_t i = sim_owned_begin(s); i < sim_owned_end(s); i++)
+      local[grid_column_of(g, p->x[0][i])] += p->kind[i] == sph_kind_soil ? 1.0 : 0.3;
+  }
+  MPI_Allreduce(local, cost, ncx, MPI_DOUBLE, MPI_SUM, s->comm);
   free(local);
 }
 

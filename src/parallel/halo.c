@@ -308,16 +308,29 @@ void halo_post(struct sph_sim *s, int fields) {
   }
 }
 
-void halo_wait(struct sph_sim *s, int fields) {
+static void halo_unpack(struct sph_sim *s, int fields) {
   struct sph_particles *p = &s->p;
   struct sph_halo *h = &s->par.halo;
-  MPI_Waitall(h->nreq, h->req, MPI_STATUSES_IGNORE);
   h->nreq = 0;
   for (int side = 0; side < 2; side++) {
     if (h->nb_rank[side] < 0) continue;
     unpack_fields(p, fields, h->recv_begin[side], h->recv_end[side], h->recvbuf[side],
                   fields == halo_state ? h->shift[side] : 0.0);
   }
+}
+
+void halo_wait(struct sph_sim *s, int fields) {
+  struct sph_halo *h = &s->par.halo;
+  MPI_Waitall(h->nreq, h->req, MPI_STATUSES_IGNORE);
+  halo_unpack(s, fields);
+}
+
+int halo_test(struct sph_sim *s, int fields) {
+  struct sph_halo *h = &s->par.halo;
+  int done = 1;
+  if (h->nreq > 0) MPI_Testall(h->nreq, h->req, &done, MPI_STATUSES_IGNORE);
+  if (done) halo_unpack(s, fields);
+  return done;
 }
 
 void halo_exchange(struct sph_sim *s, int fields) {

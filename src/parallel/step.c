@@ -1,11 +1,11 @@
-/* One explicit step of the current stage over thread-owned blocks of
- * cell columns, the blow-up check, the step's one Allreduce (maxima and
- * the control flags) and the neighbour rebuild. */
+/* One explicit step of the current stage as a graph of OpenMP tasks over
+ * blocks of cells (halo, wall extrapolation and pair data, rates, update,
+ * each with its dependencies), then the blow-up check, the step's one
+ * Allreduce (maxima and the control flags) and the neighbour rebuild. */
 #include "sandsph/parallel/step.h"
 
 #include <math.h>
 #include <omp.h>
-#include <sched.h>
 #include <string.h>
 
 #include "sandsph/core/error.h"
@@ -15,31 +15,54 @@
 #include "sandsph/time/integrator.h"
 #include "sandsph/walls/walls.h"
 
+/* The first push step traced by [parallel] trace_steps (after the first
+ * steps' page faults and the first rebuilds). */
+enum { trace_first_step = 10 };
+
 void step_init(struct sph_sim *s) {
   /* The per-particle loops (rates, integrator, extrapolation) carry their
-   * own `omp parallel for` for the callers outside the step; inside the
-   * step's parallel region each must run on the calling thread alone, as
-   * the block it was given (a nested team would re-split a block that
-   * another thread's flags already order, and per-thread scratch indexed
-   * by omp_get_thread_num would collide). Nested parallelism is off by
-   * default, but OMP_MAX_ACTIVE_LEVELS / OMP_NESTED can turn it on. */
+   * own `omp parallel for` for the callers outside the step; inside a task
+   * each must run on the calling thread alone, as the block it was given
+   * (a nested team would oversubscribe the cores, and per-thread scratch
+   * indexed by omp_get_thread_num would collide). Nested parallelism is
+   * off by default, but OMP_MAX_ACTIVE_LEVELS / OMP_NESTED can turn it on. */
   omp_set_max_active_levels(1);
-  s->par.task_flags = sph_calloc(2 * ((size_t)s->grid.ncx + 2), sizeof *s->par.task_flags);
-  s->par.task_epoch = 0;
-  s->par.task_cols = sph_calloc((size_t)s->grid.ncx + 2, sizeof *s->par.task_cols);
-  s->par.task_maxima = sph_calloc((size_t)s->grid.ncx + 1, sizeof *s->par.task_maxima);
-  s->par.task_bad = sph_calloc((size_t)s->grid.ncx + 1, sizeof *s->par.task_bad);
+  struct sph_tasks *tk = &s->par.tasks;
+  /* a block is more than a cell column long, so a rank never has more
+   * blocks than global columns */
+  tk->cap = s->grid.ncx + 2;
+  tk->cells = sph_calloc((size_t)tk->cap + 1, sizeof *tk->cells);
+  tk->tok = sph_calloc(2 * (size_t)tk->cap + 2, 1);
+  tk->maxima = sph_calloc((size_t)tk->cap, sizeof *tk->maxima);
+  tk->bad = sph_calloc((size_t)tk->cap, sizeof *tk->bad);
+  tk->block_s = sph_calloc((size_t)tk->cap, sizeof *tk->block_s);
+  const size_t ncell = ((size_t)s->grid.ncx + 2) * (size_t)s->grid.ncy;
+  tk->cell_cost = sph_calloc(2 * ncell + 1, sizeof *tk->cell_cost);
+  tk->cost_ncells = 0; /* no measurement yet */
+  tk->nthreads = omp_get_max_threads();
+  tk->busy = sph_calloc((size_t)tk->nthreads, sizeof *tk->busy);
+  tk->trace_cap = (size_t)s->cfg.trace_steps * (3 * (size_t)tk->cap + 8);
+  tk->trace = tk->trace_cap ? sph_calloc(tk->trace_cap, sizeof *tk->trace) : NULL;
+  tk->trace_n = 0;
+}
+
+void step_reset_timers(struct sph_sim *s) {
+  struct sph_tasks *tk = &s->par.tasks;
+  memset(tk->busy, 0, (size_t)tk->nthreads * sizeof *tk->busy);
+  tk->trace_n = 0;
 }
 
 void step_free(struct sph_sim *s) {
-  free(s->par.task_flags);
-  free(s->par.task_cols);
-  s->par.task_cols = NULL;
-  free(s->par.task_maxima);
-  free(s->par.task_bad);
-  s->par.task_flags = NULL;
-  s->par.task_maxima = NULL;
-  s->par.task_bad = NULL;
+  struct sph_tasks *tk = &s->par.tasks;
+  free(tk->cells);
+  free(tk->tok);
+  free(tk->maxima);
+  free(tk->bad);
+  free(tk->block_s);
+  free(tk->cell_cost);
+  free(tk->busy);
+  free(tk->trace);
+  memset(tk, 0, sizeof *tk);
   nlist_free(&s->nlist);
   sph_rates_free(s);
 }
@@ -97,66 +120,6 @@ static void report_blow_up(struct sph_sim *s, size_t i) {
              p->x[0][i], p->x[1][i], p->v[0][i], p->v[1][i], blow_up(s, i));
 }
 
-/* Blocks are owned by threads (contiguous ranges, the same in every pass,
- * so a block's data stays in its core's cache) and ordered by flags that
- * hold the epoch (step) of the pass last finished: point-to-point waits
- * on the neighbour blocks instead of a barrier per pass. */
-static void flag_set(long *f, long ep) { __atomic_store_n(f, ep, __ATOMIC_RELEASE); }
-
-static void flag_wait(const long *f, long ep) {
-  for (int spins = 0; __atomic_load_n(f, __ATOMIC_ACQUIRE) < ep;) {
-    if (spins > 2000) {
-      sched_yield(); /* an oversubscribed core: let the owner run */
-      continue;
-    }
-    spins++;
-#if defined(__x86_64__) || defined(__i386__)
-    __builtin_ia32_pause();
-#endif
-  }
-}
-
-/* Column bounds of the blocks: about equal particle counts (a wedge piles
- * up near the mobile wall and the columns behind it empty), at least one
- * column each, so that a block touches only its two neighbours. The
- * bounds change no result: every particle is computed the same way in
- * whichever block it is. */
-static void block_bounds(struct sph_sim *s, int nb) {
-  const struct sph_grid *g = &s->grid;
-  const int ncol = g->col_hi - g->col_lo;
-  const size_t base = g->cell_start[g->ncy];
-  const size_t total = g->cell_start[(size_t)(ncol + 1) * g->ncy] - base;
-  int *c = s->par.task_cols;
-  c[0] = 0;
-  c[nb] = ncol;
-  for (int k = 1; k < nb; k++) {
-    const size_t want = base + total * (size_t)k / (size_t)nb;
-    int lo = c[k - 1] + 1, hi = ncol - (nb - k);
-    while (lo < hi) { /* the first column boundary at or past `want` */
-      const int mid = lo + (hi - lo) / 2;
-      if (g->cell_start[(size_t)(mid + 1) * g->ncy] >= want)
-        hi = mid;
-      else
-        lo = mid + 1;
-    }
-    c[k] = lo;
-  }
-}
-
-/* Particle range of block k (owned cell columns task_cols[k] .. [k+1]). */
-static void block_range(const struct sph_sim *s, int k, size_t *b, size_t *e) {
-  const struct sph_grid *g = &s->grid;
-  *b = g->cell_start[(size_t)(s->par.task_cols[k] + 1) * g->ncy];
-  *e = g->cell_start[(size_t)(s->par.task_cols[k + 1] + 1) * g->ncy];
-}
-
-static int task_block_count(const struct sph_sim *s) {
-  const int ncol = s->grid.col_hi - s->grid.col_lo;
-  int nb = s->cfg.task_blocks > 0 ? s->cfg.task_blocks : 4 * omp_get_max_threads();
-  if (nb > ncol) nb = ncol;
-  return nb < 1 ? 1 : nb;
-}
-
 /* The end of a block's update, in its task, in one pass: its maxima
  * (block_maxima), its blow-up check (the first bad particle, as
  * first_blow_up finds it), its wall particles moved to the time t_new of
@@ -201,32 +164,261 @@ static void block_finish(struct sph_sim *s, size_t b, size_t e, double t_new, do
   *bad = suspect ? first_blow_up(s, b, e) : SIZE_MAX;
 }
 
-/* One step over blocks of cell columns, each block owned by one thread for
- * every pass. The halo of the state is posted first; the interior blocks
- * extrapolate wall stresses while it is in flight, then the two edge
- * blocks, which need it. The wall halo is posted once the edge blocks are
- * done, and the interior blocks' rates run while it is in flight; only the
- * edge blocks' rates wait for it. A block's rates wait for its neighbours'
- * pair data, and its update until its neighbours have finished reading
- * it. Measured against OpenMP tasks with the same dependencies (any
- * thread took any block): 2 threads 1.47x
- * faster, as the tasks moved every block between the cores' caches at
- * every pass. Each particle is computed by one thread with the same
- * operations in the same order: results do not depend on the number of
- * threads. */
+/* Blocks are runs of owned cells in the grid's (column, row) order, each
+ * more than a column (ncy + 1 cells) long: the neighbour walk reaches a
+ * cell's 8 neighbours, at most ncy + 1 cells either way, so a block
+ * touches only the blocks just before and after it, whatever its bounds.
+ * The bounds cut the owned cells into runs of about equal cost, the cost
+ * of a cell measured (its particles times the measured seconds per
+ * particle of the block it was in, smoothed over steps; the particle
+ * count until the first measurement): a wedge piles up near the mobile
+ * wall and costs 2-3x per particle what the flat sand does. The bounds
+ * change no result: every particle is computed the same way in whichever
+ * block it is, and the blocks' partial results are reduced in block
+ * order, by value (maxima) or by index (the first blow-up). */
+static int block_count(const struct sph_sim *s) {
+  const struct sph_grid *g = &s->grid;
+  const int owned = g->ncells - 2 * g->ncy, most = owned / (g->ncy + 1);
+  int nb = s->cfg.task_blocks > 0 ? s->cfg.task_blocks : 4 * omp_get_max_threads();
+  if (nb > most) nb = most;
+  if (nb > s->par.tasks.cap) nb = s->par.tasks.cap;
+  return nb < 1 ? 1 : nb;
+}
+
+static int cost_matches_grid(const struct sph_sim *s) {
+  const struct sph_tasks *tk = &s->par.tasks;
+  return tk->cost_ncells == s->grid.ncells && tk->cost_col_lo == s->grid.col_lo;
+}
+
+static void block_bounds(struct sph_sim *s, int nb) {
+  const struct sph_grid *g = &s->grid;
+  struct sph_tasks *tk = &s->par.tasks;
+  const int lo = g->ncy, hi = g->ncells - g->ncy, len = g->ncy + 1;
+  const int measured = cost_matches_grid(s);
+  double *cum = tk->cell_cost + g->ncells; /* cum[c - lo]: cost of [lo, c) */
+  cum[0] = 0.0;
+  for (int c = lo; c < hi; c++)
+    cum[c - lo + 1] = cum[c - lo] + (measured ? tk->cell_cost[c]
+                                              : (double)(g->cell_start[c + 1] - g->cell_start[c]));
+  const double total = cum[hi - lo];
+  int *b = tk->cells;
+  b[0] = lo;
+  b[nb] = hi;
+  for (int k = 1; k < nb; k++) {
+    const double want = total * k / nb;
+    int a = b[k - 1] + len, z = hi - (nb - k) * len;
+    while (a < z) { /* the first cell boundary at or past `want` */
+      const int mid = a + (z - a) / 2;
+      if (cum[mid - lo] >= want)
+        z = mid;
+      else
+        a = mid + 1;
+    }
+    b[k] = a;
+  }
+}
+
+static void block_range(const struct sph_sim *s, int k, size_t *b, size_t *e) {
+  *b = s->grid.cell_start[s->par.tasks.cells[k]];
+  *e = s->grid.cell_start[s->par.tasks.cells[k + 1]];
+}
+
+/* The cost of each cell from this step's block times (seconds per
+ * particle of its block), blended half and half with the steps before. */
+static void measure_cell_cost(struct sph_sim *s, int nb) {
+  const struct sph_grid *g = &s->grid;
+  struct sph_tasks *tk = &s->par.tasks;
+  const int blend = cost_matches_grid(s);
+  for (int k = 0; k < nb; k++) {
+    size_t b, e;
+    block_range(s, k, &b, &e);
+    const double per = e > b ? tk->block_s[k] / (double)(e - b) : 0.0;
+    for (int c = tk->cells[k]; c < tk->cells[k + 1]; c++) {
+      const double now = per * (double)(g->cell_start[c + 1] - g->cell_start[c]);
+      tk->cell_cost[c] = blend ? 0.5 * (tk->cell_cost[c] + now) : now;
+    }
+  }
+  tk->cost_ncells = g->ncells;
+  tk->cost_col_lo = g->col_lo;
+}
+
+/* The time of one task: its thread's busy time in its phase, its block's
+ * cost, and an event of the trace in a traced step. */
+struct task_clock {
+  double t0;
+};
+
+static struct task_clock task_start(void) { return (struct task_clock){MPI_Wtime()}; }
+
+static void task_stop(struct sph_sim *s, struct task_clock c, int phase, int block,
+                      int traced) {
+  struct sph_tasks *tk = &s->par.tasks;
+  const double t1 = MPI_Wtime();
+  const int th = omp_get_thread_num();
+  if (th < tk->nthreads) tk->busy[th][phase] += t1 - c.t0;
+  if (block >= 0) tk->block_s[block] += t1 - c.t0; /* a block's tasks run in sequence */
+  if (traced && tk->trace && s->stage == sph_stage_push && s->step >= trace_first_step &&
+      s->step < trace_first_step + s->cfg.trace_steps) {
+    size_t at;
+#pragma omp atomic capture
+    at = tk->trace_n++;
+    if (at < tk->trace_cap)
+      tk->trace[at] = (struct sph_task_event){.t0 = c.t0, .t1 = t1, .step = s->step,
+                                              .thread = th, .phase = phase, .block = block};
+  }
+}
+
+/* The pair data of a block: its wall particles' stresses extrapolated
+ * from the soil, the artificial stress, and the records the pair loop
+ * reads (sph/rates.c). */
+static void prepare_block(struct sph_sim *s, int k) {
+  struct task_clock c = task_start();
+  size_t b, e;
+  block_range(s, k, &b, &e);
+  walls_extrapolate(s, b, e);
+  artificial_stress_compute(s, b, e);
+  sph_rates_prepare(s, b, e);
+  task_stop(s, c, SPH_PHASE_PREPARE, k, 1);
+}
+
+/* The ghosts' pair data, once the wall halo has brought their walls'
+ * extrapolated stresses. */
+static void prepare_ghosts(struct sph_sim *s) {
+  const struct sph_halo *h = &s->par.halo;
+  for (int side = 0; side < 2; side++) {
+    artificial_stress_compute(s, h->recv_begin[side], h->recv_end[side]);
+    sph_rates_prepare(s, h->recv_begin[side], h->recv_end[side]);
+  }
+}
+
+/* A halo in flight is progressed by a task that tests it (MPI_Testall)
+ * and, while it is not complete, queues a new test behind the tasks that
+ * are ready, so no thread blocks while there is work; the tasks that
+ * need the halo depend on a detached task whose event this one fulfils.
+ * After `polls` tests it waits (a bound on the chain when the runtime
+ * runs a task at once, as OpenMP may when many are queued). MPI calls
+ * never overlap: the state halo's chain ends before the wall halo is
+ * posted (the edge blocks' pair data are between them). */
+static void poll_halo(struct sph_sim *s, int fields, omp_event_handle_t ev, int polls) {
+  struct task_clock c = task_start();
+  int done;
+  if (polls > 0) {
+    done = halo_test(s, fields);
+  } else {
+    halo_wait(s, fields);
+    done = 1;
+  }
+  if (done && fields == halo_walls) prepare_ghosts(s);
+  task_stop(s, c, SPH_PHASE_HALO, -1, done); /* a poll that found nothing is not traced */
+  if (done) {
+    omp_fulfill_event(ev);
+    return;
+  }
+#pragma omp task firstprivate(s, fields, ev, polls)
+  poll_halo(s, fields, ev, polls - 1);
+}
+
+enum { halo_polls = 1000 };
+
+static void post_walls(struct sph_sim *s, omp_event_handle_t ev) {
+  struct task_clock c = task_start();
+  halo_post(s, halo_walls);
+  task_stop(s, c, SPH_PHASE_HALO, -1, 1);
+#pragma omp task firstprivate(s, ev)
+  poll_halo(s, halo_walls, ev, halo_polls);
+}
+
+static void rates_block(struct sph_sim *s, int k) {
+  struct task_clock c = task_start();
+  size_t b, e;
+  block_range(s, k, &b, &e);
+  sph_rates_compute(s, b, e);
+  task_stop(s, c, SPH_PHASE_RATES, k, 1);
+}
+
+static void update_block(struct sph_sim *s, int k, double t_new) {
+  struct task_clock c = task_start();
+  size_t b, e;
+  block_range(s, k, &b, &e);
+  s->integrator->advance(s, b, e);
+  block_finish(s, b, e, t_new, s->par.tasks.maxima[k], &s->par.tasks.bad[k]);
+  task_stop(s, c, SPH_PHASE_UPDATE, k, 1);
+}
+
+/* The step's task graph. Block k's pair data (P[k]) need the state of the
+ * particles it reaches, so the two edge blocks wait for the state halo;
+ * its rates (R[k]) read the pair data of k-1, k and k+1, and the edge
+ * blocks' rates also the ghosts' (the wall halo, posted once the edge
+ * blocks' wall stresses are extrapolated); its update overwrites what the
+ * rates of k-1 and k+1 read, so it waits for them. The interior blocks
+ * compute while both halos are in flight. Each particle is computed by one
+ * task with the same operations in the same order: results do not depend
+ * on which thread ran which task, nor on the number of threads. */
+static void step_graph(struct sph_sim *s, int nb, double t_new, int has_halo) {
+  char *P = s->par.tasks.tok, *R = P + nb;
+  char *halos = s->par.tasks.tok + 2 * s->par.tasks.cap;
+  char *state_in = &halos[0], *walls_in = &halos[1]; /* the halos have arrived */
+  (void)R, (void)state_in, (void)walls_in; /* used in depend clauses only (GCC warns) */
+  omp_event_handle_t ev_state, ev_walls;
+  if (has_halo) {
+#pragma omp task detach(ev_state) depend(out : state_in[0])
+    {}
+#pragma omp task firstprivate(ev_state)
+    poll_halo(s, halo_state, ev_state, halo_polls);
+  }
+  for (int k = 0; k < nb; k++) {
+    if (has_halo && (k == 0 || k == nb - 1)) {
+#pragma omp task depend(in : state_in[0]) depend(out : P[k])
+      prepare_block(s, k);
+    } else {
+#pragma omp task depend(out : P[k])
+      prepare_block(s, k);
+    }
+  }
+  if (has_halo) {
+#pragma omp task detach(ev_walls) depend(out : walls_in[0])
+    {}
+#pragma omp task depend(in : P[0], P[nb - 1]) firstprivate(ev_walls)
+    post_walls(s, ev_walls);
+  } else {
+#pragma omp task depend(in : P[0], P[nb - 1]) depend(out : walls_in[0])
+    prepare_ghosts(s); /* periodic images on one rank */
+  }
+  for (int k = 0; k < nb; k++) {
+    const int km = k > 0 ? k - 1 : k, kp = k + 1 < nb ? k + 1 : k;
+    if (k == 0 || k == nb - 1) {
+#pragma omp task depend(in : P[km], P[k], P[kp], walls_in[0]) depend(out : R[k])
+      rates_block(s, k);
+    } else {
+#pragma omp task depend(in : P[km], P[k], P[kp]) depend(out : R[k])
+      rates_block(s, k);
+    }
+  }
+  for (int k = 0; k < nb; k++) {
+    const int km = k > 0 ? k - 1 : k, kp = k + 1 < nb ? k + 1 : k;
+#pragma omp task depend(in : R[km], R[kp]) depend(inout : R[k])
+    update_block(s, k, t_new);
+  }
+}
+
+/* One step. With MPI below SERIALIZED (SANDSPH_NO_TASKS=1 asks for
+ * FUNNELED, app/main.c) and more than one thread, a task's MPI call could
+ * come from a thread other than the main one: the passes then run in
+ * sequence, each a parallel loop. */
 void step_advance(struct sph_sim *s) {
   struct sph_particles *p = &s->p;
-  const int nb = task_block_count(s);
-  /* SANDSPH_NO_TASKS=1 starts MPI FUNNELED (app/main.c): the passes in sequence */
-  const int owned_blocks = s->par.mpi_thread_level >= MPI_THREAD_SERIALIZED;
-  double (*mx)[4] = s->par.task_maxima;
-  size_t *bad = s->par.task_bad;
+  struct sph_tasks *tk = &s->par.tasks;
+  const int nb = block_count(s);
+  const int tasks = s->par.mpi_thread_level >= MPI_THREAD_SERIALIZED ||
+                    (omp_get_max_threads() == 1 && !getenv("SANDSPH_NO_TASKS"));
+  double (*mx)[4] = tk->maxima;
+  size_t *bad = tk->bad;
   double t_halo = 0.0;
   double t0 = MPI_Wtime();
   s->dt = timestep_compute(s);
   /* the time at the end of the step, as the update below makes it */
   const double t_new = s->stage == sph_stage_push ? s->time + s->dt : s->time;
-  if (!owned_blocks) { /* the passes in sequence, each a parallel loop */
+  if (!tasks) {
     const size_t b = sim_owned_begin(s), e = sim_owned_end(s);
     halo_exchange(s, halo_state);
     double t1 = MPI_Wtime();
@@ -244,78 +436,25 @@ void step_advance(struct sph_sim *s) {
       bad[k] = SIZE_MAX;
     }
   } else {
-  halo_post(s, halo_state);
-  t_halo += MPI_Wtime() - t0;
-  block_bounds(s, nb);
-  const long ep = ++s->par.task_epoch;
-  const int has_halo = s->par.halo.nb_rank[0] >= 0 || s->par.halo.nb_rank[1] >= 0;
-  long *f_ext = s->par.task_flags, *f_rates = f_ext + nb, *f_state = f_rates + nb,
-       *f_walls = f_state + 1;
+    const int has_halo = s->par.halo.nb_rank[0] >= 0 || s->par.halo.nb_rank[1] >= 0;
+    if (has_halo) halo_post(s, halo_state);
+    t_halo += MPI_Wtime() - t0;
+    block_bounds(s, nb);
+    for (int k = 0; k < nb; k++) tk->block_s[k] = 0.0;
+    double halo_busy0 = 0.0;
+    for (int t = 0; t < tk->nthreads; t++) halo_busy0 += tk->busy[t][SPH_PHASE_HALO];
 #pragma omp parallel
-  {
-    const int nt = omp_get_num_threads(), t = omp_get_thread_num();
-    const int k0 = (int)((long)t * nb / nt), k1 = (int)((long)(t + 1) * nb / nt);
-    size_t b, e;
-    /* the interior blocks first, while the state halo is in flight; the
-     * edge blocks need it (MPI from the main thread only) */
-    for (int pass = 0; pass < 2; pass++) {
-      if (t == 0 && pass == 1) {
-        double tw = MPI_Wtime();
-        halo_wait(s, halo_state);
-        t_halo += MPI_Wtime() - tw;
-        flag_set(f_state, ep);
-      }
-      for (int k = k0; k < k1; k++) {
-        const int edge = k == 0 || k == nb - 1;
-        if (edge != (pass == 1)) continue;
-        if (edge) flag_wait(f_state, ep);
-        block_range(s, k, &b, &e);
-        walls_extrapolate(s, b, e);
-        artificial_stress_compute(s, b, e);
-        sph_rates_prepare(s, b, e);
-        flag_set(&f_ext[k], ep);
-      }
+    {
+      const double r0 = MPI_Wtime();
+#pragma omp single
+      step_graph(s, nb, t_new, has_halo);
+      const int th = omp_get_thread_num();
+      if (th < tk->nthreads) tk->busy[th][SPH_PHASE_N] += MPI_Wtime() - r0;
     }
-    if (t == 0 && has_halo) { /* the wall halo is in flight while the interior rates run */
-      flag_wait(&f_ext[0], ep);
-      flag_wait(&f_ext[nb - 1], ep);
-      double tw = MPI_Wtime();
-      halo_post(s, halo_walls);
-      t_halo += MPI_Wtime() - tw;
-    }
-    /* A block's rates read its neighbours' pair data; only the edge blocks
-     * see the halo, so only they wait for the wall halo. */
-    for (int pass = 0; pass < 2; pass++) {
-      if (t == 0 && pass == 1) {
-        double tw = MPI_Wtime();
-        if (has_halo) halo_wait(s, halo_walls);
-        t_halo += MPI_Wtime() - tw;
-        const struct sph_halo *h = &s->par.halo;
-        artificial_stress_compute(s, h->recv_begin[0], h->recv_end[0]);
-        artificial_stress_compute(s, h->recv_begin[1], h->recv_end[1]);
-        sph_rates_prepare(s, h->recv_begin[0], h->recv_end[0]);
-        sph_rates_prepare(s, h->recv_begin[1], h->recv_end[1]);
-        flag_set(f_walls, ep);
-      }
-      for (int k = k0; k < k1; k++) {
-        const int edge = k == 0 || k == nb - 1;
-        if (edge != (pass == 1)) continue;
-        if (edge) flag_wait(f_walls, ep);
-        if (k > 0) flag_wait(&f_ext[k - 1], ep);
-        if (k + 1 < nb) flag_wait(&f_ext[k + 1], ep);
-        block_range(s, k, &b, &e);
-        sph_rates_compute(s, b, e);
-        flag_set(&f_rates[k], ep);
-      }
-    }
-    for (int k = k0; k < k1; k++) { /* the update waits until the neighbours have read */
-      if (k > 0) flag_wait(&f_rates[k - 1], ep);
-      if (k + 1 < nb) flag_wait(&f_rates[k + 1], ep);
-      block_range(s, k, &b, &e);
-      s->integrator->advance(s, b, e);
-      block_finish(s, b, e, t_new, mx[k], &bad[k]);
-    }
-  }
+    double halo_busy1 = 0.0;
+    for (int t = 0; t < tk->nthreads; t++) halo_busy1 += tk->busy[t][SPH_PHASE_HALO];
+    t_halo += halo_busy1 - halo_busy0;
+    measure_cell_cost(s, nb);
   }
   if (s->stage == sph_stage_push) s->time += s->dt;
   if (s->cfg.gravity_tilt_rate != 0.0) sim_set_gravity(s, s->time);
@@ -365,7 +504,8 @@ void step_advance(struct sph_sim *s) {
   }
   if (rebuild) halo_rebuild(s);
   double t6 = MPI_Wtime();
-  s->timers.halo += t_halo + (t5 - t4);
+  s->timers.halo += t_halo;
+  s->timers.reduction += t5 - t4;
   s->timers.compute += (t4 - t0) - t_halo;
   s->timers.rebuild += t6 - t5;
 }

@@ -12,6 +12,7 @@
 #include "sandsph/geostatic/geostatic.h"
 #include "sandsph/io/timings.h"
 #include "sandsph/parallel/diagnostics.h"
+#include "sandsph/parallel/step.h"
 
 /* The push stage's own state (its hooks' context). */
 struct push {
@@ -137,6 +138,8 @@ long simulation_run(struct sph_sim *s, struct sph_output *out, long max_steps) {
   }
   sim_set_gravity(s, s->time); /* a restart continues a tilt ramp */
   s->timers.halo = s->timers.compute = s->timers.rebuild = s->timers.output = 0.0; /* push stage only */
+  s->timers.reduction = 0.0;
+  step_reset_timers(s);
   s->timers.snap = s->timers.ckpt = 0.0;
   s->timers.n_snap = s->timers.n_ckpt = 0;
   s->par.halo.bytes_sent = 0.0;
@@ -173,7 +176,8 @@ long simulation_run(struct sph_sim *s, struct sph_output *out, long max_steps) {
   sph_message("push done: %ld steps, t = %.5g s, shortening = %.4g cm, %.1f s wall, "
               "%.3g particle-steps/s (%d ranks), %ld rebuilds, %ld migrations, halo %.1f%%",
               s->step, s->time, 100 * s->shortening, wall, pps, s->nranks, s->rebuilds, migrated,
-              100.0 * s->timers.halo / (s->timers.halo + s->timers.compute + s->timers.rebuild + 1e-12));
+              100.0 * s->timers.halo /
+                  (s->timers.halo + s->timers.reduction + s->timers.compute + s->timers.rebuild + 1e-12));
   if (out) timings_write(s, out, wall, pps, migrated);
   return s->step;
 }

@@ -45,3 +45,9 @@ test('output-paraview', python3,
   args: [files('check_paraview.py'), sandsph_exe, meson.project_source_root() / 'config', tools_dir,
          meson.current_build_dir() / 'paraview'],
   env: test_env, is_parallel: false, suite: 'output', timeout: 300)
+
+# The step's task graph from its trace: each task once, none before its
+# dependencies, the halos; per-thread phase times in timings.json.
+test('output-task-trace', python3,
+  args: [files('check_task_trace.py'), sandsph_exe, meson.project_source_root() / 'config', tools_dir],
+  env: test_env, is_parallel: false, suite: 'output', timeout: 120)

@@ -1,6 +1,8 @@
 """Identical results on any decomposition: the same short scene (walls, a
 fast mobile wall, plastic yielding, particles migrating between ranks) on
-ranks x threads = 1x1, 1x2, 2x1, 2x2, 3x1, 4x1 (oversubscribed) must give
+ranks x threads = 1x1, 1x2, 1x4, 2x1, 2x2, 2x3, 3x1, 4x1 (oversubscribed), and
+task blocks of any bounds (one block; 13 per rank, which cut cell columns) or
+none (the passes in sequence, SANDSPH_NO_TASKS), must give
 bit-for-bit the same final particle state (every dataset of the snapshot,
 compared by global id) and the same time series (deterministic
 reductions)."""
@@ -19,7 +21,7 @@ exe = sys.argv[1]
 scene = sys.argv[2] if len(sys.argv) > 2 else scenelib.os.path.join(scenelib.HERE, "determinism.ini")
 extra_sets = sys.argv[3:]
 rep = scenelib.Report("determinism")
-layouts = [(1, 1), (1, 2), (2, 1), (2, 2), (3, 1), (4, 1)]
+layouts = [(1, 1), (1, 2), (1, 4), (2, 1), (2, 2), (2, 3), (3, 1), (4, 1)]
 
 
 def run(ranks, threads, sets=(), env_extra=None):
@@ -56,6 +58,19 @@ for ranks, threads in layouts[1:]:
     rep.check(same, "%dx%d: series.csv identical to 1x1" % (ranks, threads))
     if ranks > 1:
         rep.check(migrated > 0, "%dx%d: particles migrated between ranks (%d)" % (ranks, threads, migrated))
+
+# The task blocks' bounds and count change no bit, nor does running the
+# passes in sequence without tasks.
+for what, ranks, threads, sets, env in (
+        ("one task block", 1, 2, ["parallel.task_blocks=1"], None),
+        ("13 task blocks per rank", 2, 2, ["parallel.task_blocks=13"], None),
+        ("no tasks (SANDSPH_NO_TASKS)", 1, 2, [], {"SANDSPH_NO_TASKS": "1"})):
+    d, _, _ = run(ranks, threads, sets, env)
+    snap = scenelib.load(scenelib.snapshots(d)[-1])
+    diff = [k for k in ref if k != "attrs" and not np.array_equal(ref[k], snap[k])]
+    same = open(scenelib.os.path.join(d, "series.csv")).read() == ref_series
+    rep.check(not diff and same, "%dx%d, %s: bit-identical to 1x1%s" % (
+        ranks, threads, what, "" if not diff else " (differ: %s)" % ", ".join(diff)))
 
 # The load balancer moves the split during the run (checks every 100 steps,
 # re-splits above 0.2% imbalance): still the 1x1 result, bit for bit.

@@ -153,6 +153,7 @@ struct sph_config {
   double balance_trigger;      /* re-split when max/mean cost - 1 exceeds it */
   long balance_interval;       /* steps between imbalance checks (0 = never) */
   int task_blocks;             /* OpenMP task blocks per rank (0 = auto) */
+  int trace_steps;             /* push steps whose tasks are traced (0 = off) */
 
   /* [geostatic] */
   int geostatic_enabled;

@@ -18,6 +18,8 @@ void halo_rebuild(struct sph_sim *s);
 void halo_exchange(struct sph_sim *s, int fields);
 void halo_post(struct sph_sim *s, int fields);
 void halo_wait(struct sph_sim *s, int fields);
+/* halo_wait if the messages have arrived (MPI_Testall): 1 when done. */
+int halo_test(struct sph_sim *s, int fields);
 void halo_free(struct sph_halo *h);
 
 #endif

@@ -1,7 +1,7 @@
 /* One explicit step of the current stage: halo, wall extrapolation, rates
- * and the integrator's update over thread-owned blocks of cell columns
- * (ordered by flags, not OpenMP tasks: parallel/step.c says why), then the
- * blow-up check, the one Allreduce of the step and the neighbour rebuild.
+ * and the integrator's update as OpenMP tasks with dependencies over
+ * blocks of cells, then the blow-up check, the one Allreduce of the step
+ * and the neighbour rebuild.
  * The stage loop around it is control/stage.c. */
 #ifndef SANDSPH_PARALLEL_STEP_H
 #define SANDSPH_PARALLEL_STEP_H
@@ -12,5 +12,7 @@ void step_advance(struct sph_sim *s);
 /* Allocates the task bookkeeping (after the grid is set). */
 void step_init(struct sph_sim *s);
 void step_free(struct sph_sim *s);
+/* Zeroes the per-thread phase times and the trace (the push stage's start). */
+void step_reset_timers(struct sph_sim *s);
 
 #endif

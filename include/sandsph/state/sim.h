@@ -85,6 +85,36 @@ struct sph_pair_data {
   double *rec;       /* rec[SPH_PD_N * j + PD_...] */
 };
 
+/* The phases of a step's task graph, as timed per thread and traced. */
+enum sph_phase { SPH_PHASE_PREPARE, SPH_PHASE_HALO, SPH_PHASE_RATES, SPH_PHASE_UPDATE,
+                 SPH_PHASE_N };
+
+/* One executed task of a traced step: its thread, phase, block, times. */
+struct sph_task_event {
+  double t0, t1; /* MPI_Wtime */
+  long step;
+  int thread, phase, block;
+};
+
+/* The step's task graph bookkeeping (parallel/step.c): blocks of owned
+ * cells sized on measured cost, their dependency tokens and partial
+ * results, per-thread busy time per phase, and an optional trace. */
+struct sph_tasks {
+  int cap;                  /* blocks allocated */
+  int *cells;               /* nb + 1 bounds: block k owns local cells [cells[k], cells[k+1]) */
+  char *tok;                /* 2 * cap + 2 dependency tokens: prepared, rates done, halos in */
+  double (*maxima)[4];      /* per block: displacement^2 (walls before their move), v^2,
+                             * a^2, displacement^2 (walls moved) */
+  size_t *bad;              /* per block: first particle that blew up, or SIZE_MAX */
+  double *block_s;          /* per block: measured seconds of its tasks this step */
+  double *cell_cost;        /* per local cell: smoothed measured seconds */
+  int cost_col_lo, cost_ncells; /* the grid the costs belong to */
+  int nthreads;             /* rows of busy */
+  double (*busy)[8];        /* per thread: seconds per phase, [SPH_PHASE_N] = in the graph */
+  struct sph_task_event *trace; /* [parallel] trace_steps: the events of those steps */
+  size_t trace_n, trace_cap;
+};
+
 /* The parallel runtime of a rank beside the physics: its part of the
  * domain, the halos, the thread blocks of the step (parallel/). */
 struct sph_runtime {
@@ -95,12 +125,7 @@ struct sph_runtime {
   double imbalance;     /* last measured max/mean cost - 1 */
   int balance_due;      /* a load-balance check waits for the next rebuild */
   int mpi_thread_level; /* MPI_Init_thread provided level */
-  long *task_flags;     /* per block: the step whose pass last finished (parallel/step.c) */
-  long task_epoch;
-  int *task_cols;       /* per block: its first owned column (nb + 1 bounds) */
-  double (*task_maxima)[4]; /* per task block: displacement^2 (walls before their
-                             * move), v^2, a^2, displacement^2 (walls moved) */
-  size_t *task_bad;     /* per task block: first particle that blew up, or SIZE_MAX */
+  struct sph_tasks tasks; /* the step's task graph (parallel/step.c) */
 };
 
 /* Output and checkpoint cadence of the run (part of the checkpointed
@@ -137,6 +162,7 @@ struct sph_qs_watch {
 /* Timings of the push stage (s), for timings.json. */
 struct sph_timings {
   double halo, rebuild, compute, output;
+  double reduction;     /* the step's Allreduce, waiting for the slowest rank included */
   double snap, ckpt;    /* time in snapshots and checkpoints */
   long n_snap, n_ckpt;
 };

@@ -43,7 +43,7 @@ module_sources = {
   'sph': files('sph/rates.c', 'sph/artificial_stress.c'),
   'time': files('time/integrator.c', 'time/symplectic_euler.c', 'time/timestep.c'),
   'parallel': files('parallel/decomposition.c', 'parallel/halo.c', 'parallel/diagnostics.c',
-                    'parallel/step.c'),
+                    'parallel/wall_forces.c', 'parallel/step.c'),
   'scene': files('scene/scene.c'),
   'io': files('io/h5.c', 'io/rundir.c', 'io/snapshot.c', 'io/stress_invariants.c', 'io/resume.c',
               'io/xdmf.c', 'io/series.c', 'io/checkpoint.c',

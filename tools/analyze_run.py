@@ -2,7 +2,7 @@
 """Measurements of a sandsph run: surface slopes, toes, wedge size and
 thrusts per snapshot, or the basal friction of an infinite-slope run.
 
-    tools/analyze_run.py RUN_DIR [--mode auto|single|double|slope]
+    tools/analyze_run.py RUN_DIR [--mode auto|single|double|slope|extension]
         [--field rate|increment] [--lo 0.2] [--hi 0.8] [--threshold M]
         [--phi-b DEG] [--quiet]
 
@@ -16,11 +16,14 @@ Writes into RUN_DIR:
                  basal friction
 
 Modes (auto: from config.ini): 'slope' when [domain] periodic_x is true
-(infinite slope, paper eqs. 10-12); 'double' (doubly vergent wedge:
-S-point, indenters) when more than one wall moves; else 'single'
-(accretionary wedge against the mobile wall). The mobile wall that pushes
-is the tallest moving box wall; its face at a snapshot is its initial
-face plus the shortening in the direction of its velocity.
+(infinite slope, paper eqs. 10-12); 'extension' when the pusher moves
+away from the sand (normal faults, their dips and throws, grabens);
+'double' (doubly vergent wedge: S-point, indenters) when more than one
+wall moves; else 'single' (accretionary wedge against the mobile wall).
+The pusher is the wall named by [analysis] pusher, else the tallest
+mobile wall of any shape (box, segment, polygon, circle); its face at a
+snapshot is its initial face towards the sand plus the shortening (its
+travel) in the direction of its velocity.
 
 Columns, single/double: snapshot, time, shortening, stage, alpha, taper,
 alpha_p, alpha_r, taper_p, taper_r, toe_x, toe_fit_x, toe_r_x, crest_x,
@@ -37,6 +40,15 @@ toe_r_x = retrowedge toe, length = toe to toe. alpha* are relative to
 the horizontal (gravity), taper* to the base; lengths in m, angles in deg.
 
 Columns, slope: snapshot, time, stage, phi_b, N, T, n_base, vx_mean.
+
+Columns, extension: snapshot, time, extension (= shortening, the
+pusher's travel away from the sand), shortening, stage, wall_x,
+volume_change, n_faults_towards, n_faults_away (normal faults reaching the
+surface that dip towards / away from the receding wall), surface_drop (the
+lowest surface below the initial layer top, m). thrusts.csv then holds
+the normal faults (vergence towards / away) and summary.json's
+"extension" entry the fault pattern at the end (dip, dip_top, throw,
+x_top per fault; the grabens; the Coulomb / Roscoe / Arthur dips).
 """
 import argparse
 import os
@@ -49,7 +61,7 @@ from sandsph.analysis.analyze_run import analyze
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("run_dir")
-    ap.add_argument("--mode", choices=("auto", "single", "double", "slope"), default="auto")
+    ap.add_argument("--mode", choices=("auto", "single", "double", "slope", "extension"), default="auto")
     ap.add_argument("--field", choices=("rate", "increment"), default="rate",
                     help="thrust activity: plastic_rate of the snapshot (default) or the "
                          "increment of plastic_strain since the previous snapshot")

@@ -30,7 +30,7 @@ analysis.csv is analysed first (tools/analyze_run.py). Needs no display.
         a markdown table of the slopes (mean and std over the last
         `window` of shortening; Tables 2, 3); prints, writes no file
 
-Common options: --out FILE.png (default: study_<kind>.png in the current
+Common options: --out FILE.png or FILE.pdf (default: study_<kind>.png in the current
 directory), --labels A,B,... (legend names; default the run names),
 --dpi N. The output path is printed; calibration and taper also print
 their numbers.

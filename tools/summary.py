@@ -3,8 +3,12 @@
 (alpha, or alpha_p / alpha_r; mean and spread over the last 2 cm), the
 taper against the critical taper, v_rms / V, the thrusts and their dips,
 and the paper's numbers for the scene where it gives them (Tables 2-3,
-the stable wedge); for an infinite slope the basal friction. The run is
-analysed first (tools/analyze_run.py) when it has no analysis yet.
+the stable wedge); for an infinite slope the basal friction; for an
+extension run (the pusher moves away from the sand) the normal faults,
+their dips and throws and the graben width against the Coulomb, Roscoe
+and Arthur dips. A measure that cannot apply reads "not measured because
+...". The run is analysed first (tools/analyze_run.py) when it has no
+analysis yet.
 
     tools/summary.py RUN_DIR... [--reanalyze] [--json]
 

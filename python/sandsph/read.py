@@ -35,7 +35,8 @@ def load_series(run_dir):
     """series.csv as a numpy structured array (one record per row; empty
     when the run wrote only the header). Columns: the file's header,
     SERIES_COLUMNS for this version (runs written before the quasi-static
-    measures lack the last three)."""
+    measures lack the last three), then F_x.NAME, F_y.NAME, M.NAME of
+    every wall (the soil's force and torque on it, docs/output.md)."""
     path = os.path.join(run_dir, "series.csv") if os.path.isdir(run_dir) else run_dir
     with open(path, newline="") as f:
         rows = list(csv.reader(f))

@@ -300,6 +300,30 @@ box = %s
     return "".join(out)
 
 
+def _sand_box_head(name, shortening, xmax, ymax, d, res):
+    """[run], [domain], [particles] and the quartz sand of a scene in a box
+    from (0, 0) (the S-point and extension scenes)."""
+    return """
+[run]
+name = %s
+shortening = %s
+progress_interval = 10
+
+[domain]
+xmin = 0.0
+xmax = %s
+ymin = 0.0
+ymax = %s
+
+[particles]
+spacing = %s
+
+[material.quartz_sand]
+%syoung = %s
+
+""" % (name, shortening, xmax, ymax, num(d), SAND_COMMENT, young(res.young))
+
+
 # ---------------------------------------------------------------- S-point
 
 def spoint(long, weak, res):
@@ -332,26 +356,8 @@ def spoint(long, weak, res):
 ; sand over the film is 2 spacings thinner so that the surface is flat);
 ; the film tip is the S-point velocity discontinuity. 10 cm shortening.
 """
-    out = [head, note(res), """
-[run]
-name = %s
-shortening = %s
-progress_interval = 10
-
-[domain]
-xmin = 0.0
-xmax = %s
-ymin = 0.0
-ymax = %s
-
-[particles]
-spacing = %s
-
-[material.quartz_sand]
-%syoung = %s
-
-""" % (name, "0.3" if long else "0.1", num(xw + 3 * d + 0.01), "0.18" if long else "0.13",
-       num(d), SAND_COMMENT, young(res.young))]
+    out = [head, note(res), _sand_box_head(name, "0.3" if long else "0.1", num(xw + 3 * d + 0.01),
+                                           "0.18" if long else "0.13", d, res)]
     if weak:
         out.append(WEAK_MATERIAL.format(young=young(res.young)))
     out.append("""\
@@ -705,6 +711,198 @@ series_interval = %d
     return "".join(out)
 
 
+# ---------------------------------------------------------------- extension
+
+EXT_LAYER = 0.03     # the sand pack of the extension scenes, m
+EXTENSION = 0.02     # m of extension
+
+
+def _receding_section(name, comment, box, res, down=False):
+    """A wall that moves away from the sand (towards +x)."""
+    c = "".join("; %s\n" % line for line in comment)
+    b = ("box = %s %s 0.0 %s     ; down into the base: no gap at the corner"
+         % (num(box[0]), num(box[1]), num(box[3]))) if down else "box = %s" % _quad(*box)
+    return ("[wall.%s]\n%sshape = box\n%s\nvelocity = %s 0\nramp_time = 0.05\n\n"
+            % (name, c, b, num(res.velocity)))
+
+
+def extension(sheet, res):
+    """Extension (issue 27): a 3 cm sand pack collapses behind a receding
+    wall (sheet False: the mobile wall at x max moves away, +x), or is
+    pulled apart over a basal velocity discontinuity (sheet True: the sand
+    over a basal sheet that moves with the receding wall, the rest on a
+    fixed plate over the sheet; the discontinuity is the plate's edge).
+    2 cm of extension."""
+    d = res.spacing
+    b = 3 * d
+    quick = res is QUICK
+    x0 = b
+    length = 0.16 if sheet else 0.12
+    xw = x0 + length
+    xd = x0 + 0.08                  # the plate's edge: the discontinuity
+    base = 2 * b if sheet else b    # the sand base over the fixed part
+    top = base + EXT_LAYER
+    wall_top = top + 0.02
+    xmax = xw + b + EXTENSION + 0.0125
+    name = "extension%s_%s" % ("_sheet" if sheet else "", res.name)
+    if sheet:
+        head = """\
+; Extension over a basal velocity discontinuity (issue 27; the classic
+; sheet experiment, e.g. Allemand & Brun 1991): a 3 cm sand pack, its
+; left 8 cm on a fixed plate, the rest on a basal sheet that slides out from
+; under the plate with the end wall (x max, moving away from the sand,
+; towards +x). The sand over the sheet moves with it, the sand on the plate
+; stays: a graben of conjugate normal faults rises from the plate's edge
+; (x = 8.75 cm, a 3-spacing step: walls are at least 3 particles thick).
+; 2 cm of extension.
+"""
+    else:
+        head = """\
+; Extension behind a receding wall (issue 27): a 12 x 3 cm sand pack on a
+; fixed no-slip base between a fixed wall (x min) and a mobile wall (x max)
+; that moves away from the sand (towards +x), 2 cm of extension. The sand
+; collapses after the wall in normal faults that dip towards it, and
+; antithetic ones (a graben), at the active Rankine state's angles.
+"""
+    # quick: 1 cm/s, not 2: at 2 cm/s the collapse behind the wall leaves
+    # the quasi-static regime during the ramp (inertial number 0.011)
+    v = Resolution("quick", d, res.young, 0.01) if quick else res
+    note_text = note(res).replace("V = 2 cm/s", "V = 1 cm/s") if quick else note(res)
+    out = [head, note_text, _sand_box_head(name, num(EXTENSION), num(xmax), num(wall_top + 0.01),
+                                           d, res)]
+    if sheet:
+        out.append("""\
+[region.plate_sand]
+; the sand on the fixed plate
+material = quartz_sand
+shape = box
+box = %s
+marker_thickness = 0.005
+
+[region.sheet_sand]
+; the sand on the sheet above the plate's level: the same layers
+material = quartz_sand
+shape = box
+box = %s
+marker_thickness = 0.005
+
+[region.sheet_step]
+; the 3 spacings of sand on the sheet below the plate's level: one layer
+material = quartz_sand
+shape = box
+box = %s
+marker_offset = -1
+priority = 1
+
+[wall.plate]
+; fixed: the sand on it stays; its edge is the velocity discontinuity
+shape = box
+box = %s
+
+[wall.left]
+shape = box
+box = %s
+
+""" % (_quad(x0, xd, base, top), _quad(xd, xw, base, top), _quad(xd, xw, b, base),
+       _quad(0, xd, b, base),
+       _quad(0, x0, base, wall_top)))
+        out.append(_receding_section("sheet", [
+            "the basal sheet: moves with the end wall, slides out from under the plate"],
+            (xd - EXTENSION - 0.01, xw, 0.0, b), v))
+    else:
+        out.append("""\
+[region.sand]
+material = quartz_sand
+shape = box
+box = %s
+marker_thickness = 0.005
+
+[wall.base]
+shape = box
+box = %s
+
+[wall.left]
+shape = box
+box = %s
+
+""" % (_quad(x0, xw, b, top), _quad(0, xmax, 0, b), _quad(0, x0, b, wall_top)))
+    out.append(_receding_section("mobile", ["moves away from the sand"],
+                                 (xw, xw + b, 0.0, wall_top), v, down=not sheet))
+    out.append("[output]\nsnapshot_shortening = %s\nseries_interval = %d\n"
+               % ("0.0025" if quick else "0.00125", 200 if quick else 2000))
+    return "".join(out)
+
+
+# ---------------------------------------------------------------- rotating backstop
+
+def rotating_backstop(res):
+    """A hinged backstop (issue 27): a 15 x 3 cm layer pushed by a wall that
+    turns clockwise about its inner foot. Quick: 0.2 rad/s for 0.6 s; paper:
+    the rate scaled with the push velocity (V_paper / V_quick = 1/200)."""
+    d = res.spacing
+    b = 3 * d
+    quick = res is QUICK
+    omega = -0.2 * res.velocity / QUICK.velocity
+    t_end = 0.6 * QUICK.velocity / res.velocity
+    name = "rotating_backstop_%s" % res.name
+    settings = ("; QUICK settings: spacing 2.5 mm, E = 0.2 MPa.\n" if quick else
+                "; PAPER settings (Table 1): spacing 1.25 mm, E = 5 MPa, the rotation 200 x\n"
+                "; slower (as V 0.01 cm/s is to 2 cm/s).\n")
+    return """\
+; A hinged backstop: a 15 x 3 cm sand layer pushed by a wall that rotates
+; about its foot (a backstop tilting into the sand, as a hinged-paddle
+; sandbox does), the other end a fixed wall. The backstop turns clockwise
+; at %g rad/s (ramped over %g s) about its inner bottom corner: after
+; %g s it has turned 6.6 degrees and its top, 7.25 cm above the pivot,
+; has moved 8 mm into the sand. The walls' forces and torques are in
+; series.csv (F_x.backstop, M.backstop: the torque about the pivot).
+%s
+[run]
+name = %s
+end_time = %s
+progress_interval = 10
+
+[domain]
+xmin = 0.0
+xmax = 0.175
+ymin = 0.0
+ymax = 0.1
+
+[particles]
+spacing = %s
+
+[material.quartz_sand]
+young = %s
+
+[region.sand]
+material = quartz_sand
+shape = box
+box = %s 0.1575 %s 0.0375
+marker_thickness = 0.005
+
+[wall.base]
+shape = box
+box = 0 0.175 0 %s
+
+[wall.backstop]
+shape = box
+box = 0 %s %s 0.08
+angular_velocity = %s      ; rad/s, clockwise: the top turns towards +x
+pivot = %s %s        ; its inner foot, on the base
+ramp_time = %s
+
+[wall.right]
+shape = box
+box = 0.1575 %s %s 0.08
+
+[output]
+snapshot_time = %s
+series_interval = %d
+""" % (-omega, 0.05 * QUICK.velocity / res.velocity, t_end, settings, name, num(t_end), num(d), young(res.young), num(b), num(b), num(b), num(b), num(b),
+       "%g" % omega, num(b), num(b), num(0.05 * QUICK.velocity / res.velocity),
+       num(0.1575 + b), num(b), num(t_end / 3), 200 if quick else 4000)
+
+
 # ---------------------------------------------------------------- the table
 
 def _families():
@@ -725,6 +923,9 @@ def _families():
         s["stable_wedge_%s" % res.name] = (stable_wedge, (res,))
         s["slope_%s" % res.name] = (slope, (False, res))
         s["slope_ramp_%s" % res.name] = (slope, (True, res))
+        s["extension_%s" % res.name] = (extension, (False, res))
+        s["extension_sheet_%s" % res.name] = (extension, (True, res))
+        s["rotating_backstop_%s" % res.name] = (rotating_backstop, (res,))
     s["backstop_type2_15_heel_quick"] = (lambda: backstop(2, 15, False, QUICK, heel=True), ())
     s["backstop_type2_30_filled_quick"] = (lambda: backstop(2, 30, False, QUICK, filled=True), ())
     return OrderedDict(sorted(s.items()))

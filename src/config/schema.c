@@ -364,6 +364,14 @@ static const struct config_key checkpoint_keys[] = {
      .offset = CFG(ckpt_keep), .doc = "checkpoints kept; older ones are removed"},
 };
 
+static const struct config_key analysis_keys[] = {
+    {.name = "pusher", STRING(SPH_NAME_MAX), .unit = "", .def = "auto",
+     .offset = CFG(analysis_pusher),
+     .doc = "the wall (NAME or wall.NAME of a [wall.NAME] section) whose face the analysis "
+            "measures the wedge or the extension from (docs/analysis.md); auto: the "
+            "tallest mobile wall; the run does not use it"},
+};
+
 /* The keys every material has; each model adds its own (config_register_models). */
 static struct config_key material_keys[SPH_CONFIG_MAX_SECTION_KEYS] = {
     {.name = "density", DOUBLE, .unit = "kg/m^3", .def = "1560", IN_OC(0, 1e5),
@@ -411,7 +419,8 @@ static const struct config_key region_keys[] = {
      .doc = "x0 y0 x1 y1 ...: 3 to 32 vertices, inside the domain, non-zero area"},
     {.name = "marker_thickness", DOUBLE, .unit = "m", .def = "0", GE(0),
      .offset = REG(marker_thickness),
-     .doc = "thickness of the passive marker layers; 0 = one marker for the region"},
+     .doc = "thickness of the passive marker layers, counted from the region's own lowest "
+            "point (plus marker_offset); 0 = one marker for the region"},
     {.name = "marker_offset", INT, .unit = "", .def = "0",
      .offset = REG(marker_offset), .doc = "added to the marker layer index"},
     {.name = "priority", INT, .unit = "", .def = "0", .offset = REG(priority),
@@ -450,8 +459,17 @@ static struct config_key wall_keys[SPH_CONFIG_MAX_SECTION_KEYS] = {
     {.name = "friction_cohesion", DOUBLE, .unit = "Pa", .def = "0", GE(0),
      .when_key = "slip", .when_value = "coulomb", .offset = WAL(friction_cohesion),
      .doc = "slip = coulomb: the wall's cohesion c_b"},
+    {.name = "angular_velocity", DOUBLE, .unit = "rad/s", .def = "0",
+     .offset = WAL(angular_velocity),
+     .doc = "rotation rate (counter-clockwise > 0) about `pivot` after the geostatic stage, "
+            "ramped like the velocity over ramp_time; the wall moves rigidly: x = pivot + "
+            "d(t) + R(theta(t)) (x0 - pivot), its normal turns with it; 0 = no rotation"},
+    {.name = "pivot", LIST(2), .unit = "m", .def = "0 0", .offset = WAL(pivot),
+     .doc = "x y of the rotation centre at rest (it moves with the wall's velocity); "
+            "required with a non-zero angular_velocity; also the point wall torques are "
+            "taken about (series.csv)"},
 };
-enum { wall_common_keys = 8 }; /* the entries above (checked by config_register_plugin) */
+enum { wall_common_keys = 10 }; /* the entries above (checked by config_register_plugin) */
 
 #define NKEYS(a) ((int)(sizeof(a) / sizeof((a)[0])))
 #define PLAIN(n, k, d) \
@@ -482,6 +500,8 @@ struct config_section config_sections[] = {
     PLAIN("checkpoint", checkpoint_keys, "Complete state for exact continuation "
           "(`sandsph run SCENE --restart DIR_OR_FILE`), written atomically into "
           "<output>/checkpoints; SIGTERM, SIGINT and SIGUSR1 also write one and stop."),
+    PLAIN("analysis", analysis_keys, "Choices for the analysis of the run "
+          "(tools/analyze_run.py, sandsph analyze); the run itself ignores them."),
     {.name = "material", .instance = 1, .max_instances = SPH_MAX_MATERIALS,
      .array_offset = CFG(materials), .count_offset = CFG(nmaterials),
      .stride = sizeof(struct sph_material_config),

@@ -296,11 +296,35 @@ void cfg_load_check_consistency(struct load_state *st) {
       load_check_polygon(st, &b, sreg, i, "vertices", r->vertices, r->nvertices);
   }
 
+  /* [analysis] pusher names a wall (NAME or wall.NAME), or is auto */
+  const int sana = cfg_section_index("analysis");
+  if (key_fine(st, sana, 0, "pusher") && strcmp(cfg->analysis_pusher, "auto")) {
+    const char *want = cfg->analysis_pusher;
+    if (!strncmp(want, "wall.", 5)) want += 5;
+    int found = 0;
+    const char *best = NULL;
+    int bestd = 99;
+    for (int w = 0; w < cfg->nwalls; w++) {
+      found |= !strcmp(cfg->walls[w].name, want);
+      cfg_suggest_consider(want, cfg->walls[w].name, &best, &bestd);
+    }
+    if (!found && best)
+      cfg_load_key_error(st, sana, 0, "pusher", "no [wall.%s] section; did you mean '%s'?",
+                         want, best);
+    else if (!found)
+      cfg_load_key_error(st, sana, 0, "pusher", "no [wall.%s] section", want);
+  }
+
   int nmobile = 0;
   for (int i = 0; i < cfg->nwalls; i++) {
     struct sph_wall_config *wl = &cfg->walls[i];
     wl->mobile = wl->velocity[0] != 0 || wl->velocity[1] != 0;
     nmobile += wl->mobile;
+    if (wl->angular_velocity != 0.0 && key_fine(st, swal, i, "angular_velocity") &&
+        !key_given(st, swal, i, "pivot"))
+      cfg_load_key_error(st, swal, i, "angular_velocity",
+                         "%g rad/s needs the centre of the rotation: pivot = x y",
+                         wl->angular_velocity);
     /* the shape's own checks (walls/shape_<name>.c) */
     const struct config_plugin *sh = key_given(st, swal, i, "shape")
                                          ? config_plugin_of("wall", wl->shape) : NULL;
@@ -329,13 +353,25 @@ void cfg_load_check_consistency(struct load_state *st) {
   }
   for (int i = 0; i < cfg->nwalls; i++) {
     const struct sph_wall_config *wl = &cfg->walls[i];
-    const double speed = hypot(wl->velocity[0], wl->velocity[1]);
-    if (key_fine(st, swal, i, "velocity") && isfinite(cp_min) &&
-        !(speed <= SPH_MAX_WALL_MACH * cp_min))
-      cfg_load_key_error(st, swal, i, "velocity",
-                         "speed %g m/s is not well below the P-wave speed of the softest "
+    double speed = hypot(wl->velocity[0], wl->velocity[1]);
+    const struct config_plugin *shp = config_plugin_of("wall", wl->shape);
+    if (wl->angular_velocity != 0.0 && shp && shp->bounds && key_given(st, swal, i, "shape")) {
+      double lo[2], hi[2]; /* the fastest point: the farthest corner of the extent */
+      shp->bounds(wl, lo, hi);
+      const double rx = fmax(fabs(lo[0] - wl->pivot[0]), fabs(hi[0] - wl->pivot[0]));
+      const double ry = fmax(fabs(lo[1] - wl->pivot[1]), fabs(hi[1] - wl->pivot[1]));
+      speed += fabs(wl->angular_velocity) * hypot(rx, ry);
+    }
+    const char *key = wl->angular_velocity != 0.0 ? "angular_velocity" : "velocity";
+    if (key_fine(st, swal, i, "velocity") && key_fine(st, swal, i, "angular_velocity") &&
+        isfinite(cp_min) && !(speed <= SPH_MAX_WALL_MACH * cp_min))
+      cfg_load_key_error(st, swal, i, key,
+                         "speed %g m/s%s is not well below the P-wave speed of the softest "
                          "material (c_p = %.3g m/s): a wall may move at most %g c_p = %.3g m/s",
-                         speed, cp_min, SPH_MAX_WALL_MACH, SPH_MAX_WALL_MACH * cp_min);
+                         speed, wl->angular_velocity != 0.0 ?
+                             " (|velocity| + |angular_velocity| times the farthest point's "
+                             "distance from the pivot)" : "",
+                         cp_min, SPH_MAX_WALL_MACH, SPH_MAX_WALL_MACH * cp_min);
   }
   /* Where the walls are at the end of the push, when the end is a
    * shortening: no wall may be driven out of the domain. */

@@ -9,6 +9,7 @@
 #include "sandsph/core/error.h"
 #include "sandsph/geostatic/geostatic.h"
 #include "sandsph/parallel/diagnostics.h"
+#include "sandsph/parallel/wall_forces.h"
 #include "sandsph/parallel/halo.h"
 #include "sandsph/sph/rates.h"
 #include "sandsph/walls/walls.h"
@@ -89,6 +90,7 @@ int geostatic_settle(struct sph_sim *s, struct sph_output *out, long steps) {
   s->settling = 0;
   struct sph_diagnostics d;
   diagnostics_compute(s, &d);
+  wall_forces_compute(s, &d);
   if (out && steps > 0) output_series(out, &d);
   geostatic_come_to_rest(s);
   const double g = c->gravity > 0 ? c->gravity : 1.0;

@@ -8,6 +8,7 @@
 #include "sandsph/core/error.h"
 #include "sandsph/geostatic/geostatic.h"
 #include "sandsph/parallel/diagnostics.h"
+#include "sandsph/parallel/wall_forces.h"
 
 /* The push starts from rest; displacements are measured from here. */
 void geostatic_come_to_rest(struct sph_sim *s) {
@@ -48,7 +49,10 @@ static void damped_after_step(struct sph_sim *s, struct sph_output *out, void *c
   struct damped *ds = ctx;
   if (s->step % check_every != 0 && s->step != s->cfg.geo_max_steps) return;
   damped_test(s, ds);
-  if (out && s->step % (check_every * 10) == 0) output_series(out, &ds->d);
+  if (out && s->step % (check_every * 10) == 0) {
+    wall_forces_compute(s, &ds->d);
+    output_series(out, &ds->d);
+  }
 }
 
 static double damped_fraction(const struct sph_sim *s, void *ctx) {
@@ -79,6 +83,7 @@ int geostatic_run(struct sph_sim *s, struct sph_output *out) {
   const double ke_rel = ds.ke_rel, a_rel = ds.a_rel;
   struct sph_diagnostics d = ds.d;
   if (stopped && !converged) return 0; /* checkpointed: a restart continues here */
+  wall_forces_compute(s, &d); /* collective */
   if (out) output_series(out, &d);
   char what[320];
   snprintf(what, sizeof what, "after %ld steps (%.1f s wall): kinetic/(M g H) = %.3g (tol %.3g), "

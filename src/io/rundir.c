@@ -68,7 +68,7 @@ static int open_root(const char *dir, const struct sph_config *cfg,
   f = fopen(path, resume ? "a" : "w");
   if (!f) {
     e = errno;
-  } else if ((!resume && fprintf(f, "%s\n", sph_output_series_header) < 0) || fflush(f) != 0) {
+  } else if ((!resume && output_series_header(f, cfg) < 0) || fflush(f) != 0) {
     e = errno ? errno : EIO;
     fclose(f);
     f = NULL;

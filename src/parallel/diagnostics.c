@@ -8,6 +8,30 @@
 #include "sandsph/parallel/diagnostics.h"
 #include "sandsph/state/sim.h"
 
+void diagnostics_column_sum(const struct sph_sim *s, const double *local, int nq, double *tot) {
+  const struct sph_grid *g = &s->grid;
+  const int ncol = g->col_hi - g->col_lo;
+  int *counts = NULL, *displs = NULL;
+  double *all = NULL;
+  for (int q = 0; q < nq; q++) tot[q] = 0.0;
+  if (s->rank == 0) {
+    counts = sph_malloc(s->nranks * sizeof(int));
+    displs = sph_malloc(s->nranks * sizeof(int));
+    for (int r = 0; r < s->nranks; r++) {
+      counts[r] = (s->par.col_bounds[r + 1] - s->par.col_bounds[r]) * nq;
+      displs[r] = s->par.col_bounds[r] * nq;
+    }
+    all = sph_malloc(((size_t)g->ncx * nq + 1) * sizeof(double));
+  }
+  MPI_Gatherv(local, ncol * nq, MPI_DOUBLE, all, counts, displs, MPI_DOUBLE, 0, s->comm);
+  if (s->rank == 0) {
+    for (int c = 0; c < g->ncx; c++)
+      for (int q = 0; q < nq; q++) tot[q] += all[(size_t)c * nq + q];
+    free(all); free(counts); free(displs);
+  }
+  MPI_Bcast(tot, nq, MPI_DOUBLE, 0, s->comm);
+}
+
 enum { Q_KE, Q_WI, Q_WG, Q_V2, Q_AREA, Q_MASS, Q_A2, Q_NSOIL, Q_NWALL, Q_G2, Q_P, Q_EEL, Q_N };
 
 void diagnostics_compute(struct sph_sim *s, struct sph_diagnostics *d) {
@@ -54,25 +78,8 @@ void diagnostics_compute(struct sph_sim *s, struct sph_diagnostics *d) {
                        pr * pr / (2.0 * mt->K));
     }
   }
-  double tot[Q_N] = {0};
-  int *counts = NULL, *displs = NULL;
-  double *all = NULL;
-  if (s->rank == 0) {
-    counts = sph_malloc(s->nranks * sizeof(int));
-    displs = sph_malloc(s->nranks * sizeof(int));
-    for (int r = 0; r < s->nranks; r++) {
-      counts[r] = (s->par.col_bounds[r + 1] - s->par.col_bounds[r]) * Q_N;
-      displs[r] = s->par.col_bounds[r] * Q_N;
-    }
-    all = sph_malloc(((size_t)g->ncx * Q_N + 1) * sizeof(double));
-  }
-  MPI_Gatherv(local, ncol * Q_N, MPI_DOUBLE, all, counts, displs, MPI_DOUBLE, 0, s->comm);
-  if (s->rank == 0) {
-    for (int c = 0; c < g->ncx; c++)
-      for (int q = 0; q < Q_N; q++) tot[q] += all[(size_t)c * Q_N + q];
-    free(all); free(counts); free(displs);
-  }
-  MPI_Bcast(tot, Q_N, MPI_DOUBLE, 0, s->comm);
+  double tot[Q_N];
+  diagnostics_column_sum(s, local, Q_N, tot);
   MPI_Allreduce(MPI_IN_PLACE, &vmax, 1, MPI_DOUBLE, MPI_MAX, s->comm);
   free(local);
   memset(d, 0, sizeof *d);
@@ -102,4 +109,7 @@ void diagnostics_compute(struct sph_sim *s, struct sph_diagnostics *d) {
                              sqrt(tot[Q_MASS] / tot[Q_AREA] / pm)
                        : 0.0;
   d->n_wall = (long)tot[Q_NWALL];
+  d->nwalls = s->nwalls; /* the forces: wall_forces_compute, at series cadence */
+  for (int w = 0; w < s->nwalls; w++) d->wall_force[w][0] = d->wall_force[w][1] =
+                                          d->wall_force[w][2] = NAN;
 }

@@ -131,8 +131,8 @@ static void block_finish(struct sph_sim *s, size_t b, size_t e, double t_new, do
   struct sph_particles *p = &s->p;
   const double *dom = s->cfg.domain;
   const int periodic = s->cfg.periodic_x;
-  double d[SPH_MAX_WALLS][2], v[SPH_MAX_WALLS][2];
-  walls_motion_all(s, t_new, d, v);
+  struct sph_wall_pose pose[SPH_MAX_WALLS];
+  walls_motion_all(s, t_new, pose);
   double m0 = 0.0, m1 = 0.0, m2 = 0.0, m3 = 0.0;
   int suspect = 0;
   for (size_t i = b; i < e; i++) {
@@ -140,7 +140,7 @@ static void block_finish(struct sph_sim *s, size_t b, size_t e, double t_new, do
     double d2 = dx * dx + dy * dy;
     if (d2 > m0) m0 = d2;
     if (p->kind[i] != sph_kind_soil) {
-      walls_move_one(p, i, (const double(*)[2])d, (const double(*)[2])v);
+      walls_move_one(p, i, pose);
       suspect |= wall_outside(s, i);
       dx = p->x[0][i] - p->xr[0][i];
       dy = p->x[1][i] - p->xr[1][i];

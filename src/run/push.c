@@ -13,6 +13,7 @@
 #include "sandsph/io/timings.h"
 #include "sandsph/parallel/diagnostics.h"
 #include "sandsph/parallel/step.h"
+#include "sandsph/parallel/wall_forces.h"
 
 /* The push stage's own state (its hooks' context). */
 struct push {
@@ -75,6 +76,7 @@ static void push_start(struct sph_sim *s, struct sph_output *out) {
   s->cadence.next_snap_time = c->snapshot_time > 0 ? c->snapshot_time : INFINITY;
   s->cadence.next_ckpt_time = c->ckpt_time > 0 ? c->ckpt_time : INFINITY;
   diagnostics_compute(s, &d);
+  wall_forces_compute(s, &d);
   if (out) {
     output_series(out, &d);
     if (c->snapshot_geostatic) {
@@ -109,6 +111,7 @@ static void push_after_step(struct sph_sim *s, struct sph_output *out, void *ctx
   }
   if (out && (snap || s->step % c->series_interval == 0)) {
     diagnostics_compute(s, &ps->d);
+    wall_forces_compute(s, &ps->d);
     output_series(out, &ps->d);
     quasi_static_check(s, &ps->d);
     if (snap) {
@@ -157,6 +160,7 @@ long simulation_run(struct sph_sim *s, struct sph_output *out, long max_steps) {
   double wall = MPI_Wtime() - t_start;
   if (out && !ps.wrote_last) {
     diagnostics_compute(s, &ps.d);
+    wall_forces_compute(s, &ps.d);
     if (s->step % c->series_interval != 0) output_series(out, &ps.d); /* else just written */
     output_snapshot(out, &s->p, &ps.d);
     s->cadence.snapshots_written++;

@@ -49,6 +49,22 @@ extrapolate_pair(const struct extrapolate_ctx *c, struct extrapolate_sums *a, si
 static inline __attribute__((always_inline)) void
 extrapolate_finish(const struct extrapolate_ctx *c, size_t i, const struct extrapolate_sums *sums);
 
+/* A rotating wall as its condition sees it at push time t: a copy with the
+ * normal turned by theta, and the acceleration of its point (x, y): the
+ * translation's, the ramp's alpha ez x r and the centripetal -omega^2 r. */
+static const struct sph_wall *wall_turned(const struct sph_wall *w, double t, double x,
+                                          double y, struct sph_wall *out, double acc[2]) {
+  struct sph_wall_pose o;
+  walls_pose(w, t, &o);
+  *out = *w;
+  out->normal[0] = o.c * w->normal[0] - o.sn * w->normal[1];
+  out->normal[1] = o.sn * w->normal[0] + o.c * w->normal[1];
+  const double rx = x - o.pivot[0] - o.d[0], ry = y - o.pivot[1] - o.d[1];
+  acc[0] += -o.alpha * ry - o.omega * o.omega * rx;
+  acc[1] += o.alpha * rx - o.omega * o.omega * ry;
+  return out;
+}
+
 static inline __attribute__((always_inline)) void
 extrapolate_one(const struct extrapolate_ctx *c, size_t i, const int kt) {
   struct sph_particles *p = c->p;
@@ -86,6 +102,9 @@ extrapolate_finish(const struct extrapolate_ctx *c, size_t i, const struct extra
   const struct sph_wall *w = &s->walls[p->wall[i]];
   double dd[2], vv[2], acc[2];
   walls_motion(w, s->stage == sph_stage_push ? c->t : 0.0, dd, vv, acc);
+  struct sph_wall turned; /* a rotating wall: its normal turned, the point's acceleration */
+  if (w->omega != 0.0) w = wall_turned(w, s->stage == sph_stage_push ? c->t : 0.0,
+                                       p->x[0][i], p->x[1][i], &turned, acc);
   const double gax = s->g[0] - acc[0], gay = s->g[1] - acc[1];
   const double inv = 1.0 / sw;
   /* equilibrium d sigma_ij/dx_j = -rho (g - a_w)_i carried across the wall */

@@ -1,25 +1,40 @@
-/* Wall motion: a prescribed velocity reached by a linear ramp, analytic in
- * push time, so wall positions never drift and agree on every rank. */
+/* Wall motion: a prescribed velocity and angular velocity (about a pivot)
+ * reached by a linear ramp, analytic in push time, so wall positions never
+ * drift and agree on every rank. */
 #include <math.h>
 
 #include "sandsph/walls/walls.h"
 
+/* A prescribed rate V reached by a linear ramp over T: what it has moved,
+ * its rate and its acceleration at push time t. */
+static void ramp(double V, double T, double t, double *d, double *v, double *acc) {
+  if (t <= 0.0) {
+    *d = *v = *acc = 0.0;
+  } else if (T > 0.0 && t < T) {
+    *d = 0.5 * V * t * t / T;
+    *v = V * t / T;
+    *acc = V / T;
+  } else {
+    *d = V * (t - 0.5 * T);
+    *v = V;
+    *acc = 0.0;
+  }
+}
+
 /* Displacement and velocity of a wall at push time t. */
 void walls_motion(const struct sph_wall *w, double t, double d[2], double v[2], double acc[2]) {
-  for (int k = 0; k < 2; k++) {
-    double V = w->velocity[k];
-    if (t <= 0.0) {
-      d[k] = v[k] = acc[k] = 0.0;
-    } else if (w->ramp_time > 0.0 && t < w->ramp_time) {
-      d[k] = 0.5 * V * t * t / w->ramp_time;
-      v[k] = V * t / w->ramp_time;
-      acc[k] = V / w->ramp_time;
-    } else {
-      d[k] = V * (t - 0.5 * w->ramp_time);
-      v[k] = V;
-      acc[k] = 0.0;
-    }
-  }
+  for (int k = 0; k < 2; k++) ramp(w->velocity[k], w->ramp_time, t, &d[k], &v[k], &acc[k]);
+}
+
+void walls_pose(const struct sph_wall *w, double t, struct sph_wall_pose *o) {
+  double acc[2];
+  walls_motion(w, t, o->d, o->v, acc);
+  o->rotates = w->omega != 0.0;
+  o->pivot[0] = w->pivot[0];
+  o->pivot[1] = w->pivot[1];
+  ramp(w->omega, w->ramp_time, t, &o->theta, &o->omega, &o->alpha);
+  o->c = cos(o->theta);
+  o->sn = sin(o->theta);
 }
 
 void walls_update(struct sph_sim *s, double t, double *shortening) {
@@ -39,18 +54,17 @@ void walls_update(struct sph_sim *s, double t, double *shortening) {
   if (shortening) *shortening = sh;
 }
 
-void walls_motion_all(const struct sph_sim *s, double t, double d[][2], double v[][2]) {
-  double acc[2];
+void walls_motion_all(const struct sph_sim *s, double t, struct sph_wall_pose pose[]) {
   for (int w = 0; w < s->nwalls; w++)
-    walls_motion(&s->walls[w], s->stage == sph_stage_push ? t : 0.0, d[w], v[w], acc);
+    walls_pose(&s->walls[w], s->stage == sph_stage_push ? t : 0.0, &pose[w]);
 }
 
 void walls_move(struct sph_sim *s, double t, size_t b, size_t e) {
   struct sph_particles *p = &s->p;
-  double d[SPH_MAX_WALLS][2], v[SPH_MAX_WALLS][2];
-  walls_motion_all(s, t, d, v);
+  struct sph_wall_pose pose[SPH_MAX_WALLS];
+  walls_motion_all(s, t, pose);
   for (size_t i = b; i < e; i++)
-    if (p->kind[i] == sph_kind_wall) walls_move_one(p, i, d, v);
+    if (p->kind[i] == sph_kind_wall) walls_move_one(p, i, pose);
 }
 
 /* Moves the owned wall particles to push time t (stage push only) and

@@ -65,10 +65,18 @@ void walls_init(struct sph_sim *s) {
       rw->friction_vslip = coulomb_slip_velocity(c);
     }
     rw->mobile = wc->mobile; /* derived once, by the config */
+    rw->omega = wc->angular_velocity;
+    rw->pivot[0] = wc->pivot[0];
+    rw->pivot[1] = wc->pivot[1];
     wall_shape_of(wc->shape)->setup(c, wc, rw);
   }
+  /* the impenetrable box (time/) is an axis-aligned box moved by disp: a
+   * rotating box is held by the repulsion only, and backs no other */
   for (int w = 0; w < c->nwalls; w++)
-    if (c->walls[w].shape == sph_shape_box && !s->walls[w].is_box && box_backed(s, w))
+    if (s->walls[w].omega != 0.0) s->walls[w].is_box = 0;
+  for (int w = 0; w < c->nwalls; w++)
+    if (c->walls[w].shape == sph_shape_box && !s->walls[w].is_box && s->walls[w].omega == 0.0 &&
+        box_backed(s, w))
       s->walls[w].is_box = 2; /* impenetrable: thin, on another box */
 }
 

@@ -10,11 +10,16 @@ foreach t : [
     ['effective-indenter', 'test_effective_indenter.py', [], 60],
     ['tools', 'test_tools.py', [], 60],
     ['summary', 'test_summary.py', [], 60],
+    ['extension', 'test_extension.py', [], 60],
     ['scenes', 'test_scenes.py', [sandsph_exe, meson.project_source_root() / 'config'], 180],
   ]
   test('analysis-' + t[0], python3, args: [files(t[1])] + t[2], env: analysis_env,
        suite: 'analysis', timeout: t[3], is_parallel: t[0] != 'scenes')
 endforeach
+# issue 27: the extension scenes on 2 ranks report normal faults
+test('analysis-extension-scenes', python3,
+     args: [files('check_extension_scenes.py'), sandsph_exe, meson.project_source_root() / 'config'],
+     env: analysis_env, suite: 'analysis', timeout: 180, is_parallel: false)
 # the installed binary finds the installed summary, not the source tree
 test('analysis-installed-summary', python3,
      args: [files('check_installed_summary.py'), meson.project_build_root(), sandsph_exe],

@@ -5,7 +5,7 @@ task blocks of any bounds (one block; 13 per rank, which cut cell columns) or
 none (the passes in sequence, SANDSPH_NO_TASKS), must give
 bit-for-bit the same final particle state (every dataset of the snapshot,
 compared by global id) and the same time series (deterministic
-reductions)."""
+reductions), the walls' forces and torques of every row included."""
 import re
 import subprocess
 
@@ -48,6 +48,14 @@ def run(ranks, threads, sets=(), env_extra=None):
 ref_dir, _, _ = run(1, 1)
 ref = scenelib.load(scenelib.snapshots(ref_dir)[-1])
 ref_series = open(scenelib.os.path.join(ref_dir, "series.csv")).read()
+# the wall forces (parallel/wall_forces.c, sums in column order) are in
+# every row, so the series comparisons below hold them to the bit too
+head = ref_series.splitlines()[0].split(",")
+rows = [r.split(",") for r in ref_series.splitlines()[1:]]
+fcols = [i for i, h in enumerate(head) if h.split(".")[0] in ("F_x", "F_y", "M")]
+rep.check(len(fcols) == 9 and rows and all(r[i] not in ("nan", "0") for r in rows for i in fcols
+                                          if head[i].startswith("F_y.base")),
+          "series.csv has F_x, F_y, M of the 3 walls in its %d rows (F_y.base non-zero)" % len(rows))
 for ranks, threads in layouts[1:]:
     d, migrated, _ = run(ranks, threads)
     snap = scenelib.load(scenelib.snapshots(d)[-1])

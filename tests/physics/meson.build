@@ -16,6 +16,7 @@ foreach t : [
     ['lattice-faces', 'check_lattice_faces.py', []],
     ['softening', 'check_softening.py', []],
     ['circle-wall', 'check_circle_wall.py', []],
+    ['rotating-wall', 'check_rotating_wall.py', []],
   ]
   test('physics-' + t[0], python3,
        args: [files(t[1]), sandsph_exe] + t[2],

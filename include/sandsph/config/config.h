@@ -101,6 +101,8 @@ struct sph_wall_config {
   double friction_angle;       /* deg, slip = coulomb: the wall's friction */
   double friction_cohesion;    /* Pa, slip = coulomb: its cohesion */
   int mobile;                  /* derived: velocity != 0 */
+  double angular_velocity;     /* rad/s about pivot after the geostatic stage (ramped) */
+  double pivot[2];             /* m, the centre of the rotation (required with it) */
 };
 
 struct sph_config {
@@ -181,6 +183,9 @@ struct sph_config {
   int snapshot_geostatic;      /* write the state at the end of the geostatic stage */
   double snapshot_wall;        /* s of wall clock between snapshots, 0 = none */
   int compress;                /* gzip level for snapshot datasets, 0 = none */
+
+  /* [analysis] (read by the Python analysis; checked here) */
+  char analysis_pusher[SPH_NAME_MAX]; /* the pusher's wall name, "auto" = found */
 
   /* [checkpoint] */
   long ckpt_steps;             /* steps between checkpoints, 0 = none */

@@ -89,6 +89,10 @@ int output_xdmf_write(const char *dir, const struct sph_output_entry *e,
 /* The CSV header line (no newline) and the stream of series.csv: NULL on
  * ranks other than 0. */
 extern const char sph_output_series_header[];
+/* Writes the header line of series.csv: sph_output_series_header, then
+ * F_x.NAME, F_y.NAME, M.NAME of every wall of cfg (none without cfg), and
+ * a newline. Returns fprintf's sign. */
+int output_series_header(FILE *f, const struct sph_config *cfg);
 FILE *output_series_stream(struct sph_output *o);
 /* Counts one row (every rank). */
 void output_series_counted(struct sph_output *o);

@@ -3,6 +3,8 @@
 #ifndef SANDSPH_PARALLEL_DIAGNOSTICS_H
 #define SANDSPH_PARALLEL_DIAGNOSTICS_H
 
+#include "sandsph/state/sim.h" /* SPH_MAX_WALLS */
+
 struct sph_sim;
 
 struct sph_diagnostics {
@@ -24,8 +26,17 @@ struct sph_diagnostics {
   double elastic;       /* J/m: elastic energy of the soil, s:s/4G + p^2/2K */
   double kinetic_ratio; /* kinetic / elastic energy: << 1 when quasi-static */
   double inertial;      /* inertial number gamma_rms dx sqrt(rho / p) */
+  /* Fx, Fy (N/m) and torque M (N m/m, about the wall's pivot) of the soil
+   * on each wall: NaN until wall_forces_compute (parallel/wall_forces.h) */
+  int nwalls;
+  double wall_force[SPH_MAX_WALLS][3];
 };
 
+/* tot[0..nq) = the sums over every cell column of the rank-local
+ * local[column * nq + q] (the owned columns, in order), added on rank 0 in
+ * global column order and broadcast: the same bits on any decomposition.
+ * Collective. */
+void diagnostics_column_sum(const struct sph_sim *s, const double *local, int nq, double *tot);
 /* Global measures, reduced deterministically (identical on all ranks). */
 void diagnostics_compute(struct sph_sim *s, struct sph_diagnostics *d);
 

@@ -32,6 +32,8 @@ struct sph_wall {
   double disp[2], vnow[2]; /* current displacement and velocity (walls_set_motion) */
   int is_box;           /* impenetrable (time/): 1 at least 3 layers thick, 2 thin on another box */
   double box[4];        /* xmin xmax ymin ymax at rest */
+  double omega;         /* rad/s target angular velocity about pivot (ramped as velocity) */
+  double pivot[2];      /* rotation centre at rest; moves with disp; torques about it */
 };
 
 /* Per-material constants used in the loops. */

@@ -9,11 +9,14 @@ directory. The command line front end is tools/analyze_run.py.
     summary, rows, thrusts = ar.load_results("runs/wedge")
 
 Modes (auto: from config.ini): 'slope' when [domain] periodic_x is true
-(infinite slope, paper eqs. 10-12); 'double' (doubly vergent wedge:
-S-point, indenters) when more than one wall moves; else 'single'
-(accretionary wedge against the mobile wall). The mobile wall that pushes
-is the tallest moving box wall; its face at a snapshot is its initial
-face plus the shortening in the direction of its velocity.
+(infinite slope, paper eqs. 10-12); 'extension' when the pusher moves
+away from the sand (sandsph.analysis.extension: normal faults, grabens);
+'double' (doubly vergent wedge: S-point, indenters) when more than one
+wall moves; else 'single' (accretionary wedge against the mobile wall).
+The pusher is the wall named by [analysis] pusher, else the tallest
+mobile wall of any shape (scene.find_pusher); its face at a snapshot is
+its initial face towards the sand plus the shortening (the wall's
+travel) in the direction of its velocity.
 """
 import json
 import math
@@ -27,7 +30,9 @@ from .basal_friction import basal_friction, tilt_ramp_friction
 from .effective_indenter import effective_indenter_between
 from .results import (SLOPE_COLUMNS, THRUST_COLUMNS, WEDGE_COLUMNS, read_csv, write_csv,
                       write_summary)
-from .scene import assumed_phi_b, choose_mode, delivered_phi_b, load_config, main_material, scene_info, tilt_at
+from .extension import analyze_extension
+from .scene import (assumed_phi_b, base_material, choose_mode, delivered_phi_b, load_config,
+                    main_material, scene_info, tilt_at)
 from .surface import envelope
 from .thrusts import ThrustTracker, detect_bands
 from .wedges import doubly_vergent, reference_level, single_wedge
@@ -85,6 +90,8 @@ def analyze(run_dir, mode="auto", field="rate", lo=0.2, hi=0.8, threshold=None, 
     base_top, y_ref = ref.base_top, ref.y_ref
     toe_threshold = ref.threshold if threshold is None else threshold
     mi, mname = main_material(first, info)
+    info["main_material"] = mname
+    info["base_material"] = base_material(first, info, base_top, d)
     phi = info["friction"].get(mname, 32.0)
     psi = info["dilation"].get(mname, 0.0)
     coh = info["cohesion"].get(mname, 10.0)
@@ -93,7 +100,14 @@ def analyze(run_dir, mode="auto", field="rate", lo=0.2, hi=0.8, threshold=None, 
                    tilt=info["tilt"], beta=info["tilt"], base_top=base_top, y_ref=y_ref,
                    layer=ref.layer, toe_threshold=toe_threshold,
                    material=mname, phi=phi, psi=psi, cohesion=coh, n_snapshots=len(snaps),
-                   field=field if mode != "slope" else None)
+                   field=field if mode != "slope" else None,
+                   experiment=info["experiment"], pusher=info["pusher"],
+                   pusher_rule=info["pusher_rule"])
+    if mode == "extension":
+        if info["wall_x0"] is None:
+            raise ValueError("%s: mode extension needs a mobile wall (none moves)" % run_dir)
+        return analyze_extension(run_dir, snaps, first, info, summary, d, ref, field,
+                                 band_options, quiet)
     rows = []
     if mode == "slope":
         prev_t, prev_v, slide = None, None, 0.0

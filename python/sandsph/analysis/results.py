@@ -13,6 +13,12 @@ WEDGE_COLUMNS = ("snapshot", "time", "shortening", "stage", "alpha", "taper", "a
                  "crest_y", "height", "length", "wall_x", "volume_change", "n_bands_forward",
                  "n_bands_backward", "ei_angle", "ei_area", "alpha_mean", "alpha_p_mean",
                  "alpha_r_mean", "alpha_tangent", "alpha_p_tangent", "alpha_r_tangent")
+# extension runs (sandsph.analysis.extension): extension = shortening (the
+# pusher's travel, away from the sand), the faults reaching the surface by
+# dip direction against the receding wall, the surface's lowest point
+# below the initial layer top
+EXTENSION_COLUMNS = ("snapshot", "time", "extension", "shortening", "stage", "wall_x",
+                     "volume_change", "n_faults_towards", "n_faults_away", "surface_drop")
 SLOPE_COLUMNS = ("snapshot", "time", "stage", "alpha", "phi_b", "N", "T", "n_base", "vx_mean")
 THRUST_COLUMNS = ("id", "vergence", "order", "shortening", "dip_top", "dip", "dip_top_horizontal",
                   "x_top", "y_top", "x_bottom", "y_bottom", "length", "n", "n_seen",

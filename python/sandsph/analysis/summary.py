@@ -104,6 +104,12 @@ def summarize(run_dir, reanalyze=False, quiet=True, write=True):
         return res
     push = [r for r in rows if _f(r.get("stage", 1)) == 1] or rows
     end = max([_f(r.get("shortening")) for r in push] or [NAN])
+    res.update(experiment=s.get("experiment"), pusher=s.get("pusher"),
+               pusher_rule=s.get("pusher_rule"))
+    if s.get("mode") == "extension":
+        _extension_result(res, s, thrusts, end, run_dir, info)
+        _write(run_dir, s, res, write)
+        return res
     window = min(WINDOW, 0.25 * end) if np.isfinite(end) and end > 0 else 0.0
     ct = s.get("critical_taper") or {}
     amin, amax = _f(ct.get("alpha_min")), _f(ct.get("alpha_max"))
@@ -143,7 +149,9 @@ def summarize(run_dir, reanalyze=False, quiet=True, write=True):
             res["paper"] = dict(source="paper section 4.1: the stable wedge keeps its slope",
                                 alpha=pp.STABLE_WEDGE_ALPHA)
         last = push[-1] if push else {}
-        res.update(height=_f(last.get("height")), toe_x=_f(last.get("toe_x")))
+        res.update(height=_f(last.get("height")), toe_x=_f(last.get("toe_x")),
+                   y_ref=_f(s.get("y_ref")), base_top=_f(s.get("base_top")))
+    res["not_measured"] = not_measured(res, s)
     mean, last = vrms_ratio(run_dir, info)
     res.update(push_velocity=push_velocity(info), vrms_over_V=mean, vrms_over_V_last=last)
     fw = [t for t in thrusts if t.get("vergence") == "forward"]
@@ -160,6 +168,93 @@ def summarize(run_dir, reanalyze=False, quiet=True, write=True):
     res["thrust_angles"] = {k: round(_f(x), 1) for k, x in (s.get("thrust_angles") or {}).items()}
     _write(run_dir, s, res, write)
     return res
+
+
+def not_measured(res, s):
+    """{measure: why} for the measures of a wedge run that are NaN."""
+    why = {}
+    if s.get("pusher") is None:
+        nope = "no wall moves: there is no pusher (name one with [analysis] pusher)"
+        for k in ("slope", "height", "vrms"):
+            why[k] = nope
+        return why
+    slope = res.get("alpha_p" if res.get("mode") == "double" else "alpha")
+    if not np.isfinite(_f(slope)):
+        why["slope"] = ("the surface has no flank above the toe threshold %.2g cm over the "
+                        "initial layer top in the last %.1f cm of shortening"
+                        % (100 * _f(s.get("toe_threshold")), 100 * _f(res.get("window"))))
+    if res.get("mode") != "double" and not np.isfinite(_f(res.get("height"))):
+        why["height"] = "no wedge crest was found (see the slope)"
+    if not np.isfinite(_f(res.get("vrms_over_V"))):
+        why["vrms"] = "the run has no series.csv rows after the pusher's ramp"
+    return why
+
+
+def _extension_result(res, s, thrusts, end, run_dir, info):
+    """The result of an extension run: the normal faults when they reached
+    the surface and at the end (dips, throws), the grabens, against the
+    Coulomb / Roscoe / Arthur dips."""
+    e = s.get("extension") or {}
+    res.update(extension=end, phi=_f(s.get("phi")), psi=_f(s.get("psi")),
+               predicted_dips={k: round(_f(v), 1) for k, v in (e.get("predicted_dips") or {}).items()},
+               convention=e.get("convention"))
+    res["faults_formed"] = [dict(direction=t.get("vergence"), dip=round(_f(t.get("dip")), 1),
+                                 dip_top=round(_f(t.get("dip_top")), 1),
+                                 extension=round(_f(t.get("shortening")), 4),
+                                 x_top=round(_f(t.get("x_top")), 4)) for t in thrusts]
+    res["faults"] = [dict(direction=f.get("direction"), dip=round(_f(f.get("dip")), 1),
+                          dip_top=round(_f(f.get("dip_top")), 1), throw=_f(f.get("throw")),
+                          x_top=round(_f(f.get("x_top")), 4)) for f in e.get("faults") or []]
+    res["grabens"] = [dict(width=_f(g.get("width")), x_left=_f(g.get("x_left")),
+                           x_right=_f(g.get("x_right"))) for g in e.get("grabens") or []]
+    res["graben_width"] = res["grabens"][0]["width"] if res["grabens"] else NAN
+    mean, last = vrms_ratio(run_dir, info)
+    res.update(push_velocity=push_velocity(info), vrms_over_V=mean, vrms_over_V_last=last)
+    why = {"wedge": "the pusher moves away from the sand (extension): no wedge, no critical "
+                    "taper, no thrusts"}
+    if not res["faults"]:
+        why["faults"] = "no band of the accumulated plastic strain reaches the surface at the end"
+    if not res["grabens"]:
+        why["graben"] = ("no two neighbouring faults at the end dip towards each other "
+                         "(a half-graben or a single fault)")
+    if not np.isfinite(_f(mean)):
+        why["vrms"] = "the run has no series.csv rows after the pusher's ramp"
+    res["not_measured"] = why
+
+
+def _extension_table(res, add):
+    add(("experiment", "extension: wall.%s moves away from the sand (%s)"
+         % (res.get("pusher"), res.get("pusher_rule"))))
+    add(("wedge slope, taper, thrusts", "not measured because "
+         + res["not_measured"]["wedge"]))
+    fm = res.get("faults_formed") or []
+    ext = 100 * _f(res.get("extension"))
+    for dirn in ("towards", "away"):
+        f = [t for t in fm if t["direction"] == dirn]
+        add(("normal faults dipping %s the wall: count, first dips"
+             % ("towards" if dirn == "towards" else "away from"),
+             "%d: %s" % (len(f), ", ".join("%.0f° (at %.1f cm)" % (t["dip_top"], 100 * t["extension"])
+                                           for t in f) or "none")))
+    if res.get("faults"):
+        add(("faults after %.1f cm: dip / top dip, throw" % ext,
+             "; ".join("%s at x %.1f cm: %.0f° / %.0f°, %.2f cm" % (
+                 f["direction"], 100 * f["x_top"], f["dip"], f["dip_top"], 100 * f["throw"])
+                 for f in res["faults"])))
+    else:
+        add(("faults after %.1f cm" % ext,
+             "not measured because " + res["not_measured"]["faults"]))
+    if res.get("grabens"):
+        g = res["grabens"][0]
+        add(("graben width at the surface", "%.1f cm (x %.1f to %.1f cm)"
+             % (100 * g["width"], 100 * g["x_left"], 100 * g["x_right"])))
+    else:
+        add(("graben width", "not measured because " + res["not_measured"]["graben"]))
+    p = res.get("predicted_dips") or {}
+    if p:
+        add(("Coulomb / Arthur / Roscoe dips",
+             "%.0f° / %.0f° / %.0f° (sigma_1 vertical: 45 + phi/2, 45 + (phi+psi)/4, "
+             "45 + psi/2; phi %g°, psi %g°)"
+             % (p["coulomb"], p["arthur"], p["roscoe"], res["phi"], res["psi"])))
 
 
 def _write(run_dir, s, res, write):
@@ -181,7 +276,16 @@ def table(res):
     """The summary as a short plain-text table (one line per measure)."""
     rows = []
     add = rows.append
-    if res.get("mode") == "slope":
+    why = res.get("not_measured") or {}
+
+    def because(key, text):
+        return ("not measured because " + why[key]) if key in why else text
+    if res.get("mode") == "extension":
+        _extension_table(res, add)
+        v = res.get("vrms_over_V")
+        add(("v_rms / V (push stage; last)", "%.3f; %.3f" % (v, res.get("vrms_over_V_last"))
+             if np.isfinite(_f(v)) else because("vrms", "–")))
+    elif res.get("mode") == "slope":
         add(("basal friction phi_b (measured)", _deg(res.get("phi_b"))))
         add(("paper: phi_b = 0.79 phi (eq. 13)", _deg(res.get("phi_b_paper"))))
         add(("slope alpha / friction phi", "%s / %s" % (_deg(res.get("alpha")), _deg(res.get("phi")))))
@@ -206,6 +310,10 @@ def table(res):
             add(("alpha_r against the angle of repose %s" % _deg(res["angle_of_repose"]),
                  res.get("alpha_r_vs_repose")))
         else:
+            if "slope" in why:
+                add(("slope alpha " + at, because("slope", "")))
+            add(("pusher", "wall.%s (%s)" % (res.get("pusher"), res.get("pusher_rule"))
+                 if res.get("pusher") else because("slope", "none")))
             add(("slope alpha " + at, _deg(res.get("alpha"), res.get("alpha_std"))))
             add(("mean slope (toe-crest chord)", _deg(res.get("alpha_mean"), res.get("alpha_mean_std"))))
             add(("toe tangent", _deg(res.get("alpha_tangent"), res.get("alpha_tangent_std"))))
@@ -222,11 +330,14 @@ def table(res):
             if p:
                 add((p["source"], _deg(p["alpha"])))
             if np.isfinite(_f(res.get("height"))):
-                add(("wedge height / toe x at the end", "%.2f cm / %.1f cm"
+                add(("wedge height (above the layer top y_ref %.2f cm) / toe x at the end"
+                     % (100 * _f(res.get("y_ref"))), "%.2f cm / %.1f cm"
                      % (100 * res["height"], 100 * _f(res.get("toe_x")))))
+            else:
+                add(("wedge height / toe x at the end", because("height", "–")))
         v = res.get("vrms_over_V")
         add(("v_rms / V (push stage; last)", "%.3f; %.3f" % (v, res.get("vrms_over_V_last"))
-             if np.isfinite(_f(v)) else "–"))
+             if np.isfinite(_f(v)) else because("vrms", "–")))
         t = res.get("thrusts") or {}
         pr = res.get("thrust_predictions") or {}
         th = res.get("thrust_angles") or {}

@@ -35,6 +35,12 @@ PALETTES = {
     2: ["#e8d5a9", "#3c5a82"],
     4: ["#e8d5a9", "#3c5a82", "#d08c3c", "#8c2d2d"],
 }
+# A second material's layers (a weak base, microbeads) in their own two
+# colours, so that it shows in the colour-layer figure; a third, fourth ...
+MATERIAL_PALETTES = [None, ["#a8c69f", "#2f6b3a"], ["#d9a0c0", "#7a2e5c"],
+                     ["#c0c0c0", "#404040"]]
+# the material figure: one colour per material
+MATERIAL_COLOURS = ["#e8d5a9", "#2f6b3a", "#8c2d2d", "#3c5a82", "#d08c3c", "#7a2e5c"]
 WALL_COLOUR = "0.55"
 CM = 100.0                 # the figures' length unit: cm
 # percentiles of the soil away from the walls that set the colour limits
@@ -48,6 +54,7 @@ WALL_MARGIN = 3.0
 Field = namedtuple("Field", "get label kind scale")
 FIELDS = {
     "markers": Field(lambda s: s["marker"], "colour layers", "marker", 1.0),
+    "material": Field(lambda s: s["material"], "material", "category", 1.0),
     "eps_p": Field(lambda s: s["plastic_strain"],
                    r"accumulated plastic strain $\varepsilon^p_{acc}$ (–)", "sequential0", 1.0),
     "plastic_rate": Field(lambda s: s["plastic_rate"],
@@ -65,7 +72,7 @@ FIELDS = {
                  r"shear strain rate $d_{xy} = (l_{xy} + l_{yx})/2$ (1/s)", "diverging", 1.0),
     "density": Field(lambda s: s["density"], r"density $\rho$ (kg/m$^3$)", "sequential", 1.0),
 }
-TITLES = {"markers": "colour layers", "eps_p": "plastic strain", "plastic_rate": "plastic strain rate",
+TITLES = {"markers": "colour layers", "material": "materials", "eps_p": "plastic strain", "plastic_rate": "plastic strain rate",
           "pressure": "pressure", "von_mises": "von Mises stress", "vx": "horizontal velocity",
           "vy": "vertical velocity", "dvol": "volumetric strain rate", "dxy": "shear strain rate",
           "density": "density"}
@@ -77,7 +84,8 @@ def field_values(snap, name):
     (KeyError: unknown field)."""
     if name in FIELDS:
         f = FIELDS[name]
-        return np.asarray(f.get(snap), float) * f.scale if f.kind != "marker" else f.get(snap), \
+        return np.asarray(f.get(snap), float) * f.scale \
+            if f.kind not in ("marker", "category") else f.get(snap), \
             f.label, f.kind
     if name in snap and isinstance(snap[name], np.ndarray) and snap[name].ndim == 1:
         return snap[name], "%s (%s)" % (name.replace("_", " "), snap["units"].get(name, "?")), \
@@ -153,12 +161,52 @@ def view_limits(snaps, spacing, margin=4.0):
         p = s["position"][soil if soil.any() else slice(None), :2]
         if len(p):
             lo, hi = np.minimum(lo, p.min(axis=0)), np.maximum(hi, p.max(axis=0))
+            # the pusher's face stays in view (a receding wall leaves the sand)
+            face = pusher_face_of(s)
+            if face is not None:
+                lo[0], hi[0] = min(lo[0], face), max(hi[0], face)
     if not np.all(np.isfinite(lo)):
         return np.zeros(2), np.ones(2)
     h = hi[1] - min(lo[1], 0.0)
     lo = np.array([lo[0] - margin * spacing, min(0.0, lo[1] - margin * spacing)])
     hi = np.array([hi[0] + margin * spacing, hi[1] + max(margin * spacing, 0.08 * h)])
     return lo, hi
+
+
+def _scene(snap):
+    """scene_info of a snapshot's configuration (cached on the snapshot)."""
+    if "_scene_info" not in snap:
+        from ..analysis.scene import scene_info
+        try:
+            snap["_scene_info"] = scene_info(snap.get("config") or {})
+        except (KeyError, ValueError, TypeError, IndexError):
+            snap["_scene_info"] = None
+    return snap["_scene_info"]
+
+
+def pusher_face_of(snap):
+    """x (m) of the pusher's face in a snapshot, or None."""
+    from ..analysis.scene import pusher_face
+    info = _scene(snap)
+    return pusher_face(info, float(snap["attrs"].get("shortening", 0.0))) if info else None
+
+
+def experiment_word(snap):
+    """'extension' when the snapshot's pusher moves away from the sand,
+    else 'shortening' (the word of the titles)."""
+    info = _scene(snap)
+    return "extension" if info and info.get("experiment") == "extension" else "shortening"
+
+
+def material_names(snap):
+    info = _scene(snap)
+    return list(info["materials"]) if info and info["materials"] else []
+
+
+def _legend(ax, colours, names):
+    from matplotlib.patches import Patch
+    ax.legend(handles=[Patch(facecolor=c, edgecolor="0.3", label=n) for c, n in zip(colours, names)],
+              fontsize=8, loc="upper left", framealpha=0.8)
 
 
 def new_figure(lo, hi, width=None, extra=1.9):
@@ -276,11 +324,37 @@ def draw_axis(fig, ax, snap, name, spacing, palette=2, sigma1=False, lo=None, hi
     if s.any():
         coll = _discs(ax, pos[s], diam[s])
         if kind == "marker":
-            colours = PALETTES[palette]
+            # each material its own pair of layer colours (material 0: the
+            # palette), a legend when there are several
+            mat = np.asarray(snap["material"], int)[s]
+            names = material_names(snap)
+            used = sorted(set(mat.tolist()))
+            colours = list(PALETTES[palette])
             k = len(colours)
-            coll.set_array(np.mod(v, k))
+            idx = np.mod(v, k)
+            if len(used) > 1:
+                for m in used[1:]:
+                    pal = MATERIAL_PALETTES[1 + (m - 1) % (len(MATERIAL_PALETTES) - 1)] \
+                        if m > 0 else None
+                    pal = (pal * k)[:k] if pal else PALETTES[palette]
+                    colours += pal
+                    idx = np.where(mat == m, len(colours) - k + np.mod(v, k), idx)
+            coll.set_array(idx)
             coll.set_cmap(ListedColormap(colours))
-            coll.set_norm(Normalize(vmin=-0.5, vmax=k - 0.5))
+            coll.set_norm(Normalize(vmin=-0.5, vmax=len(colours) - 0.5))
+            if len(used) > 1 and labels:
+                _legend(ax, [colours[0]] + [colours[k * (i + 1)] for i in range(len(used) - 1)],
+                        [names[m] if m < len(names) else "material %d" % m for m in used])
+        elif kind == "category":
+            names = material_names(snap)
+            n = max(len(names), int(v.max()) + 1 if len(v) else 1)
+            colours = [MATERIAL_COLOURS[i % len(MATERIAL_COLOURS)] for i in range(n)]
+            coll.set_array(v)
+            coll.set_cmap(ListedColormap(colours))
+            coll.set_norm(Normalize(vmin=-0.5, vmax=n - 0.5))
+            used = sorted(set(int(a) for a in v))
+            _legend(ax, [colours[m] for m in used],
+                    [names[m] if m < len(names) else "material %d" % m for m in used])
         else:
             if norm is None:
                 norm = field_norm(scale_values(snap, name, spacing), kind)
@@ -289,7 +363,7 @@ def draw_axis(fig, ax, snap, name, spacing, palette=2, sigma1=False, lo=None, hi
             coll.set_cmap(cmap)
             coll.set_norm(nrm)
         ax.add_collection(coll)
-        if kind != "marker" and colorbar:
+        if kind not in ("marker", "category") and colorbar:
             wide = (hi[0] - lo[0]) > 2.5 * (hi[1] - lo[1])
             cb = fig.colorbar(coll, ax=ax, extend=extend_of(v, coll.norm),
                               orientation="horizontal" if wide else "vertical",
@@ -313,9 +387,9 @@ def draw_axis(fig, ax, snap, name, spacing, palette=2, sigma1=False, lo=None, hi
         ax.set_ylabel("y (cm)")
     if title:
         a = snap["attrs"]
-        ax.set_title("%s after %.1f cm of shortening (t = %.3g s)"
+        ax.set_title("%s after %.1f cm of %s (t = %.3g s)"
                      % (title_of(name).capitalize(), CM * a.get("shortening", 0.0),
-                        a.get("time", 0.0)), fontsize=10)
+                        experiment_word(snap), a.get("time", 0.0)), fontsize=10)
     return coll
 
 

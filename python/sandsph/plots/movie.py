@@ -53,7 +53,7 @@ def draw_frames(run_dir, fields, frame_dir, every=1, dpi=100, palette=2, first=N
     norms = {}
     for f in fields:
         _, _, kind = pf.field_values(loaded[0], f)
-        if kind != "marker":
+        if kind not in ("marker", "category"):
             norms[f] = pf.field_norm([pf.scale_values(s, f, spacing) for s in loaded], kind)
     aspect = (hi[1] - lo[1]) / (hi[0] - lo[0])
     w = width or (10.0 if aspect > 1.0 / 6.0 else 14.0)
@@ -86,8 +86,9 @@ def draw_frames(run_dir, fields, frame_dir, every=1, dpi=100, palette=2, first=N
             y -= panel_h + gap
         ax.set_xlabel("x (cm)", fontsize=8)
         a = snap["attrs"]
-        fig.suptitle("%s: %.1f cm of shortening (t = %.2f s)"
-                     % (name, 100 * a.get("shortening", 0.0), a.get("time", 0.0)),
+        fig.suptitle("%s: %.1f cm of %s (t = %.2f s)"
+                     % (name, 100 * a.get("shortening", 0.0), pf.experiment_word(snap),
+                        a.get("time", 0.0)),
                      y=1 - 0.15 / H, fontsize=10)
         p = os.path.join(frame_dir, "frame_%05d.png" % k)
         fig.savefig(p, dpi=dpi)   # no tight bbox: every frame the same size

@@ -413,7 +413,7 @@ def plot_panels(run_dirs, labels, out, dpi, shortenings, fields, palette=2, xlim
                 if g == f:
                     _, cbar_label[f], kind = pf.field_values(snap, f)
                     vals.append(pf.scale_values(snap, f, spacing))
-        if kind != "marker":
+        if kind not in ("marker", "category"):
             norms[f] = pf.field_norm(vals, kind, clip)
     nr = len(run_dirs)
     if norms:  # a thin row of colour bars under the panels

@@ -35,6 +35,11 @@ add_project_arguments('-D_POSIX_C_SOURCE=200809L', '-D_DEFAULT_SOURCE',
 # Results must not depend on the build: no a*b+c fused into one rounding
 # (the default of -std=c11 already; stated for any -march or vector code).
 add_project_arguments(cc.get_supported_arguments(['-ffp-contract=off']), language: 'c')
+# -Dsimd=portable: the lane loops (core/lanes.h) only in their portable
+# variant, which the tests then compare with the scalar reference.
+if get_option('simd') == 'portable'
+  add_project_arguments('-DSPH_SIMD_PORTABLE=1', language: 'c')
+endif
 if get_option('buildtype') == 'release'
   add_project_arguments(cc.get_supported_arguments(['-fno-math-errno']),
                         language: 'c')

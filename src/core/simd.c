@@ -1,23 +1,46 @@
 #include "sandsph/core/simd.h"
 
 #include <stdlib.h>
+#include <string.h>
 
-static int ok = -1;
+const char *const sph_lanes_isa_names[SPH_LANES_NISA] = {"scalar", "portable", "avx2", "avx512"};
 
-void sph_simd_allow(int on) {
-  ok = -1;
-  if (!on) ok = 0;
-  else (void)sph_simd_available();
-}
+static int chosen = -1;
 
-int sph_simd_available(void) {
-  if (ok < 0) {
-#if SPH_HAVE_AVX512
-    __builtin_cpu_init();
-    ok = __builtin_cpu_supports("avx512f") && getenv("SANDSPH_NO_SIMD") == NULL;
-#else
-    ok = 0;
+int sph_lanes_supported(enum sph_lanes_isa isa) {
+  switch (isa) {
+  case SPH_LANES_SCALAR:
+  case SPH_LANES_PORTABLE: return 1;
+#if SPH_HAVE_X86_LANES
+  case SPH_LANES_AVX2: __builtin_cpu_init(); return __builtin_cpu_supports("avx2");
+  case SPH_LANES_AVX512: __builtin_cpu_init(); return __builtin_cpu_supports("avx512f");
 #endif
+  default: return 0;
   }
-  return ok;
 }
+
+enum sph_lanes_isa sph_lanes_isa(void) {
+  if (chosen < 0) {
+    chosen = SPH_LANES_SCALAR;
+    const char *want = getenv("SANDSPH_LANES"); /* a variant by name, where supported */
+    if (want)
+      for (int v = 0; v < SPH_LANES_NISA; v++)
+        if (strcmp(want, sph_lanes_isa_names[v]) == 0 && sph_lanes_supported((enum sph_lanes_isa)v))
+          return (enum sph_lanes_isa)(chosen = v);
+    if (getenv("SANDSPH_NO_SIMD") == NULL)
+      for (int v = SPH_LANES_NISA - 1; v > SPH_LANES_SCALAR; v--)
+        if (sph_lanes_supported((enum sph_lanes_isa)v)) {
+          chosen = v;
+          break;
+        }
+  }
+  return (enum sph_lanes_isa)chosen;
+}
+
+void sph_lanes_force(enum sph_lanes_isa isa) {
+  chosen = isa == SPH_LANES_NISA ? -1 : (int)isa;
+}
+
+int sph_simd_available(void) { return sph_lanes_isa() == SPH_LANES_AVX512; }
+
+void sph_simd_allow(int on) { sph_lanes_force(on ? SPH_LANES_NISA : SPH_LANES_SCALAR); }

@@ -10,6 +10,7 @@
 
 #include "sandsph/walls/conditions.h"
 #include "sandsph/walls/walls.h"
+#include "sandsph/core/simd.h"
 
 struct extrapolate_ctx {
   struct sph_sim *s;

@@ -1,9 +1,10 @@
-/* Unit test of the vector integrator (time/symplectic_euler.c with
- * Drucker-Prager's update8): the same particles advanced by the AVX-512
- * path and by the scalar loop must agree bit for bit, with lanes that are
- * walls, lanes pushed inside a box wall (wall_contact), elastic, cone and
- * apex returns and density clamping among them. Without AVX-512 (CPU or
- * SANDSPH_NO_SIMD) there is nothing to compare: exit 77, meson's SKIP. */
+/* Unit test of the vector integrator (time/symplectic_euler.c, the lane
+ * source advance_lanes.h; Drucker-Prager's update8 in the avx512 variant,
+ * its update lane by lane in the others): the same particles advanced by
+ * each vector variant this build has and this CPU runs (portable always)
+ * and by the scalar loop (the reference) must agree bit for bit, with
+ * lanes that are walls, lanes pushed inside a box wall (wall_contact),
+ * elastic, cone and apex returns and density clamping among them. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -63,20 +64,17 @@ static void setup(struct sph_sim *s) {
   }
 }
 
-int main(void) {
-  if (!sph_simd_available()) {
-    printf("test_integrator: SKIP: no AVX-512 on this CPU (or SANDSPH_NO_SIMD set): the vector "
-           "path cannot run, nothing to compare\n");
-    return 77; /* meson's SKIP: a pass here would claim a comparison never made */
-  }
+/* Advances the particles with variant v and with the scalar loop; 1 if
+ * every field agrees bit for bit and the scene has every case. */
+static int compare(enum sph_lanes_isa v) {
   static struct sph_sim a, b;
   setup(&a);
   setup(&b);
-  sph_simd_allow(1);
+  sph_lanes_force(v);
   sph_integrator_symplectic_euler.advance(&a, 0, N);
-  sph_simd_allow(0);
+  sph_lanes_force(SPH_LANES_SCALAR);
   sph_integrator_symplectic_euler.advance(&b, 0, N);
-  sph_simd_allow(1);
+  sph_lanes_force(SPH_LANES_NISA);
   int bad = 0, apex = 0, clamped = 0;
   double **fa[SPH_MAX_FIELDS], **fb[SPH_MAX_FIELDS];
   const int nf = particles_double_arrays(&a.p, fa);
@@ -91,13 +89,28 @@ int main(void) {
     apex += a.p.sig[S_XY][i] == 0.0 && a.p.dplastic[i] > 0.0;
     clamped += a.p.rho[i] == 0.9 * 1560 || a.p.rho[i] == 1.1 * 1560;
   }
-  printf("  %ld wall contacts (scalar %ld), %d apex returns, %d densities clamped\n",
-         a.wall_contacts, b.wall_contacts, apex, clamped);
+  printf("  %s: %ld wall contacts (scalar %ld), %d apex returns, %d densities clamped\n",
+         sph_lanes_isa_names[v], a.wall_contacts, b.wall_contacts, apex, clamped);
   const int ok = !bad && a.wall_contacts == b.wall_contacts && a.wall_contacts > 0 && apex > 0 &&
                  clamped > 0;
-  printf("  [%s] vector and scalar integrator bit-identical on %d particles (%d fields differ)\n",
-         ok ? "ok" : "FAIL", N, bad);
+  printf("  [%s] %s lanes and the scalar integrator bit-identical on %d particles (%d fields "
+         "differ)\n", ok ? "ok" : "FAIL", sph_lanes_isa_names[v], N, bad);
   particles_free(&a.p);
   particles_free(&b.p);
-  return ok ? 0 : 1;
+  return ok;
+}
+
+int main(void) {
+  int failures = 0;
+  for (int v = SPH_LANES_PORTABLE; v < SPH_LANES_NISA; v++) {
+    if (!sph_lanes_supported((enum sph_lanes_isa)v)) {
+#if SPH_HAVE_X86_LANES
+      printf("  [--] the %s lanes: not on this CPU, not run here\n", sph_lanes_isa_names[v]);
+#endif
+      continue;
+    }
+    failures += !compare((enum sph_lanes_isa)v);
+  }
+  printf("test_integrator: %s\n", failures ? "FAILED" : "all checks passed");
+  return failures ? 1 : 0;
 }

@@ -2,9 +2,9 @@
  * partition of unity, zero gradient sum, linear reproduction of the
  * gradient on a square lattice and a jittered one (2D, h = 1.3 dx),
  * normalisation by quadrature, kernel_f against a finite difference, and
- * the AVX-512 kernel_f8/w8 against kernel_f/w bit for bit (without AVX-512
- * on the CPU, or with SANDSPH_NO_SIMD, the rest runs and the exit is 77,
- * meson's SKIP, unless a check failed). */
+ * the 8-lane kernel_f8/w8 (the one source of W and F at lane8, core/lanes.h,
+ * here in its portable lowering; tests/unit/test_rates.c checks each
+ * instruction set's) against kernel_f/w bit for bit, on every CPU. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -13,7 +13,6 @@
 #include "sandsph/kernel/kernel.h"
 
 static int failures = 0;
-static int skipped = 0; /* checks that could not run here (no AVX-512) */
 
 static void check(int ok, const char *what, double value, double tol) {
   printf("  [%s] %-60s %.3e (tol %.1e)\n", ok ? "ok" : "FAIL", what, value,
@@ -125,17 +124,19 @@ static double fd_error(const struct sph_kernel *k) {
   return worst;
 }
 
-#if SPH_HAVE_AVX512
-/* The vector F and W (kernel_f8_of, kernel_w8_of, used by the AVX-512
- * pair loops) against the scalar ones, bit for bit, on r in [0, 2.2h] (both sides of q = 1 and 2). */
-static SPH_AVX512 long f8_mismatches(const struct sph_kernel *k, int w) {
+/* The vector F and W (kernel_f8_of, kernel_w8_of, used by the vector
+ * pair loops) against the scalar ones, bit for bit, on r in [0, 2.2h]
+ * (both sides of q = 1 and 2). */
+static long f8_mismatches(const struct sph_kernel *k, int w) {
   long bad = 0;
   for (int s = 0; s < 4000; s++) {
     double r[8], f[8];
     for (int l = 0; l < 8; l++) r[l] = (s * 8 + l) * (2.2 * k->h / 32000.0);
     if (s == 0) { r[1] = k->h; r[2] = k->support; r[3] = nextafter(k->support, 0.0); }
-    const __m512d rv = _mm512_loadu_pd(r);
-    _mm512_storeu_pd(f, w ? kernel_w8_of(k->type, k, rv) : kernel_f8_of(k->type, k, rv));
+    lane8 rv, fv;
+    memcpy(&rv, r, sizeof rv);
+    fv = w ? kernel_w8_of(k->type, k, rv) : kernel_f8_of(k->type, k, rv);
+    memcpy(f, &fv, sizeof fv);
     for (int l = 0; l < 8; l++) {
       const double g = w ? kernel_w_of(k->type, k, r[l]) : kernel_f_of(k->type, k, r[l]);
       if (memcmp(&g, &f[l], sizeof g) != 0) bad++;
@@ -143,7 +144,6 @@ static SPH_AVX512 long f8_mismatches(const struct sph_kernel *k, int w) {
   }
   return bad;
 }
-#endif
 
 int main(void) {
   const double dx = 1.25e-3, h = 1.3 * dx; /* paper Table 1 spacing */
@@ -224,26 +224,13 @@ int main(void) {
           f0 * h * h / k.norm, 0.0);
     check(kernel_w(&k, k.support) == 0.0 && kernel_f(&k, k.support) == 0.0,
           "W and f vanish at r = 2h (1 = yes)", 1.0, 1.0);
-#if SPH_HAVE_AVX512
-    if (sph_simd_available()) {
-      const long bad = f8_mismatches(&k, 0), badw = f8_mismatches(&k, 1);
-      check(bad == 0, "kernel_f8 == kernel_f bit for bit (32000 r; mismatches)", (double)bad, 0.0);
-      check(badw == 0, "kernel_w8 == kernel_w bit for bit (32000 r; mismatches)", (double)badw, 0.0);
-    } else
-#endif
-    { /* not built with AVX-512, no AVX-512 on this CPU, or SANDSPH_NO_SIMD */
-      printf("  [SKIP] kernel_f8/w8: no AVX-512 (build, CPU or SANDSPH_NO_SIMD), not checked\n");
-      skipped++;
-    }
+    const long bad = f8_mismatches(&k, 0), badw = f8_mismatches(&k, 1);
+    check(bad == 0, "kernel_f8 == kernel_f bit for bit (32000 r; mismatches)", (double)bad, 0.0);
+    check(badw == 0, "kernel_w8 == kernel_w bit for bit (32000 r; mismatches)", (double)badw, 0.0);
   }
   if (failures) {
     printf("test_kernel: %d check(s) FAILED\n", failures);
     return 1;
-  }
-  if (skipped) { /* the rest passed, but the 8-lane kernels were never compared */
-    printf("test_kernel: SKIP: the kernel_f8/w8 comparison did not run (no AVX-512 or "
-           "SANDSPH_NO_SIMD); the other checks passed\n");
-    return 77;
   }
   printf("test_kernel: all checks passed\n");
   return 0;

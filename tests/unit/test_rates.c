@@ -2,10 +2,12 @@
  * on a jittered patch of soil over a wall (some soil within the wall
  * repulsion distance, viscosity on and off per pair, Bonet-Lok), the
  * rates and the wall extrapolation must be bit-identical whether they run
- * the AVX-512 groups, the scalar neighbour lists or the cell walk, for
- * each kernel. Without AVX-512 (CPU or SANDSPH_NO_SIMD) the list and walk
- * paths are still compared, then the test exits 77 (meson's SKIP) unless a
- * check failed: the AVX-512 groups were not checked. The
+ * the cell walk, the scalar neighbour lists (the lane source at W = 1, the
+ * reference) or a vector variant of the lane source over the list groups
+ * (core/lanes.h: portable, avx2, avx512), for each kernel. The portable
+ * variant runs on every CPU and in the -Dsimd=portable build; a variant
+ * that is built but that this CPU lacks is reported as not run (the
+ * portable one has still compared the lane source at W = 8). The
  * soil-soil contact penalty (soil pairs closer than 0.3 spacing) is on,
  * and its term is checked against its formula. */
 #include <math.h>
@@ -80,9 +82,9 @@ static void setup(struct sph_sim *s, int kernel) {
 }
 
 /* rates and extrapolation of every particle; the results in out */
-static void run(struct sph_sim *s, int lists, int simd, double *out) {
+static void run(struct sph_sim *s, int lists, enum sph_lanes_isa isa, double *out) {
   struct sph_particles *p = &s->p;
-  sph_simd_allow(simd);
+  sph_lanes_force(isa);
   if (lists)
     nlist_build(&s->nlist, &s->grid, p, sim_owned_begin(s), sim_owned_end(s),
                 (s->kern.support + s->skin) * (1 + 1e-6), s->kern.support);
@@ -98,11 +100,11 @@ static void run(struct sph_sim *s, int lists, int simd, double *out) {
                         p->sig[3][i], p->rho[i], p->vw[0][i], p->vw[1][i]};
     for (size_t q = 0; q < sizeof v / sizeof v[0]; q++) out[k++] = v[q];
   }
-  sph_simd_allow(1);
+  sph_lanes_force(SPH_LANES_NISA);
 }
 
 int main(void) {
-  int failures = 0, skipped = 0;
+  int failures = 0;
   static double ref[20000 * 14], got[20000 * 14];
   const int kernels[2] = {sph_kernel_wendland_c2, sph_kernel_cubic_spline};
   const char *names[2] = {"Wendland C2", "cubic spline"};
@@ -110,7 +112,7 @@ int main(void) {
     struct sph_sim s;
     setup(&s, kernels[t]);
     const size_t nv = s.p.n * 14;
-    run(&s, 0, 0, ref); /* the cell walk, scalar */
+    run(&s, 0, SPH_LANES_SCALAR, ref); /* the cell walk, scalar */
     long near = 0; /* soil-wall pairs within the repulsion distance 0.75 dx */
     for (size_t i = 0; i < s.p.n; i++)
       for (size_t j = 0; j < s.p.n; j++)
@@ -132,7 +134,7 @@ int main(void) {
       static double off[20000 * 14];
       setup(&s, kernels[t]);
       s.cfg.soil_repulsion = 0.0;
-      run(&s, 0, 0, off);
+      run(&s, 0, SPH_LANES_SCALAR, off);
       const double k = 0.1 * s.c_max * s.c_max / s.spacing, r0 = 0.3 * s.spacing;
       double worst = 0.0;
       for (size_t i = 0; i < s.p.n; i++) {
@@ -161,20 +163,21 @@ int main(void) {
              names[t]);
       failures++;
     }
-    const struct { int lists, simd; const char *what; } c[] = {
-        {1, 0, "scalar neighbour lists"}, {1, 1, "AVX-512 groups over the lists"}};
-    for (int k = 0; k < 2; k++) {
-      if (c[k].simd && !sph_simd_available()) {
-        printf("  [SKIP] %s: %s: no AVX-512 on this CPU (or SANDSPH_NO_SIMD set), not checked\n",
-               names[t], c[k].what);
-        skipped++;
+    for (int v = SPH_LANES_SCALAR; v < SPH_LANES_NISA; v++) {
+      const int vector = v != SPH_LANES_SCALAR;
+      if (!sph_lanes_supported((enum sph_lanes_isa)v)) {
+#if SPH_HAVE_X86_LANES
+        printf("  [--] %s: the %s lanes: not on this CPU, not run here\n", names[t],
+               sph_lanes_isa_names[v]);
+#endif
         continue;
       }
       setup(&s, kernels[t]);
-      run(&s, c[k].lists, c[k].simd, got);
+      run(&s, 1, (enum sph_lanes_isa)v, got);
       const int ok = memcmp(ref, got, nv * sizeof(double)) == 0;
-      printf("  [%s] %s: %s == the cell walk, bit for bit (%zu particles, %ld pairs in the wall repulsion)\n",
-             ok ? "ok" : "FAIL", names[t], c[k].what, s.p.n, near);
+      printf("  [%s] %s: %s%s over the lists == the cell walk, bit for bit (%zu particles, "
+             "%ld pairs in the wall repulsion)\n", ok ? "ok" : "FAIL", names[t],
+             sph_lanes_isa_names[v], vector ? " lanes" : "", s.p.n, near);
       failures += !ok;
     }
     nlist_free(&s.nlist);
@@ -185,11 +188,6 @@ int main(void) {
   if (failures) {
     printf("test_rates: %d check(s) FAILED\n", failures);
     return 1;
-  }
-  if (skipped) { /* the rest passed, but the vector path was never compared */
-    printf("test_rates: SKIP: %d AVX-512 comparison(s) not run (no AVX-512 or SANDSPH_NO_SIMD); "
-           "the other checks passed\n", skipped);
-    return 77;
   }
   printf("test_rates: all checks passed\n");
   return 0;

@@ -77,8 +77,8 @@ struct constitutive_model {
    * update of 8 particles at once, component q of particle l in
    * sig[q][l], deps[q][l], eps_p[l], dep[l], for the lanes l set in
    * `lanes` (others untouched); with the operations of update per lane,
-   * so the same bits. An AVX-512 function (core/simd.h), called only when
-   * sph_simd_available(). */
+   * so the same bits. An AVX-512 function (core/simd.h), called only by
+   * the integrator's AVX-512 variant (time/advance_lanes.h). */
   void (*update8)(const struct constitutive_params *par, double sig[6][8],
                   const double deps[6][8], const double eps_p[8], double dep[8],
                   unsigned lanes);

@@ -3,8 +3,9 @@
  * pair loops are instantiated per kernel with SPH_KERNELS and dispatch on
  * the type outside the loop (see sph/rates.c), so no pair tests the type.
  *
- * Adding a kernel: write kernel/<name>.h (with _w8 and _f8, the vector W
- * and F, see below), include it below and add X(<name>) to SPH_KERNELS. The config key [kernel] type then accepts it. */
+ * Adding a kernel: write kernel/<name>.h (_w and _f written once over
+ * lanes, see below), include it in SPH_KERNEL_HEADERS below and add
+ * X(<name>) to SPH_KERNELS. The config key [kernel] type then accepts it. */
 #ifndef SANDSPH_KERNEL_KERNEL_H
 #define SANDSPH_KERNEL_KERNEL_H
 
@@ -30,14 +31,24 @@ enum sph_kernel_type {
   sph_nkernels
 };
 
-/* The vector pair loops (sph/rates.c, walls/extrapolate.c; AVX-512,
- * chosen at run time) need W and F of 8 distances at once:
- * kernel_<name>_w8 and _f8, the same operations as kernel_<name>_w and _f
- * lane by lane (tests/unit/test_kernel.c checks the bits). */
-#include "sandsph/core/simd.h"
+/* W and F of a kernel are written once over lanes (core/lanes.h): each
+ * kernel header is included twice, for KERNEL_L = double (kernel_<name>_w,
+ * _f: the scalar loops and set-up code) and KERNEL_L = lane8
+ * (kernel_<name>_w8, _f8: the vector pair loops, 8 distances at once,
+ * lowered to the instruction set of the loop that inlines them). Lane by
+ * lane the same operations, so the same bits (tests/unit/test_kernel.c). */
+#include "sandsph/core/lanes.h"
 
-#include "sandsph/kernel/cubic_spline.h"
-#include "sandsph/kernel/wendland_c2.h"
+#define KERNEL_L double
+#define KERNEL_FN(name) name
+#include "sandsph/kernel/kernel_headers.h"
+#undef KERNEL_L
+#undef KERNEL_FN
+#define KERNEL_L lane8
+#define KERNEL_FN(name) name##8
+#include "sandsph/kernel/kernel_headers.h"
+#undef KERNEL_L
+#undef KERNEL_FN
 
 /* The names of the kernels, for the config schema (NULL-terminated). */
 extern const struct sph_named kernel_names[];
@@ -66,26 +77,29 @@ kernel_f_of(int type, const struct sph_kernel *k, double r) {
   return 0.0;
 }
 
-#if SPH_HAVE_AVX512
-static inline SPH_AVX512 __attribute__((always_inline)) __m512d
-kernel_f8_of(int type, const struct sph_kernel *k, __m512d r) {
+static inline __attribute__((always_inline)) lane8
+kernel_f8_of(int type, const struct sph_kernel *k, lane8 r) {
   switch (type) {
 #define SPH_KERNEL_F8(name) case sph_kernel_##name: return kernel_##name##_f8(k, r);
     SPH_KERNELS(SPH_KERNEL_F8)
 #undef SPH_KERNEL_F8
   }
-  return _mm512_setzero_pd();
+  return (lane8){0};
 }
-static inline SPH_AVX512 __attribute__((always_inline)) __m512d
-kernel_w8_of(int type, const struct sph_kernel *k, __m512d r) {
+static inline __attribute__((always_inline)) lane8
+kernel_w8_of(int type, const struct sph_kernel *k, lane8 r) {
   switch (type) {
 #define SPH_KERNEL_W8(name) case sph_kernel_##name: return kernel_##name##_w8(k, r);
     SPH_KERNELS(SPH_KERNEL_W8)
 #undef SPH_KERNEL_W8
   }
-  return _mm512_setzero_pd();
+  return (lane8){0};
 }
-#endif
+/* The lane-generic forms, for loop sources written over lanes. */
+#define kernel_f_lanes(type, k, r) \
+  _Generic((r), double: kernel_f_of, lane8: kernel_f8_of)(type, k, r)
+#define kernel_w_lanes(type, k, r) \
+  _Generic((r), double: kernel_w_of, lane8: kernel_w8_of)(type, k, r)
 
 /* A pair loop instantiated per kernel: define KERNEL_DISPATCH_BODY(KT)
  * (the loop, with KT the kernel type as a constant), then

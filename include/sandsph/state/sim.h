@@ -77,11 +77,12 @@ struct sph_control_flags {
  * soil, vw of walls), V = m / rho, S = sigma / rho^2 (xx yy xy), then m,
  * rho, the P-wave speed of its material (soil) and 1 for a wall. One
  * record of SPH_PD_N doubles per particle, 64-byte aligned (two cache
- * lines; the vector loop loads the first 8 and the next 4 of a record as
- * rows), and after the n local particles a sentinel far from everything
+ * lines; the loops load its SPH_PD_USED fields with lane_load_fields,
+ * core/lanes.h: by rows where the CPU has AVX-512), and after the n local
+ * particles a sentinel far from everything
  * (the padding of the vector neighbour lists). Sized at each rebuild. */
 enum { PD_X, PD_Y, PD_VX, PD_VY, PD_V, PD_SXX, PD_SYY, PD_SXY, PD_M, PD_RHO, PD_CP,
-       PD_WALL, SPH_PD_N = 16 };
+       PD_WALL, SPH_PD_USED, SPH_PD_N = 16 };
 struct sph_pair_data {
   size_t cap;        /* records */
   double *rec;       /* rec[SPH_PD_N * j + PD_...] */

@@ -1,0 +1,205 @@
+/* The pair loop of sph/rates.c, written once over lanes (core/lanes.h).
+ * No include guard: an instance per inclusion, with
+ *   RATES_W    1 (lane type double: the scalar loop, the reference) or
+ *              SPH_LANES (lane8: one soil particle of a neighbour-list
+ *              group per lane, core/nlist.h)
+ *   RATES_SFX  the suffix of the instance's names.
+ * At W = 1 the instance is rates_one_<sfx> (one particle over its list or
+ * the cell walk), at W = 8 rates_groups_<sfx> (the groups of a range), which
+ * takes the particles of a group that straddles the range from the W = 1
+ * instance named by RATES_SCALAR_SFX. Every lane sums its own neighbours in
+ * its own list order with the same operations; a lane's term is masked
+ * off where the scalar loop returns early or skips it (lane_any tests let
+ * W = 1 branch as before). */
+#define RATES_CAT_(a, b) a##_##b
+#define RATES_CAT(a, b) RATES_CAT_(a, b)
+#define RFN(name) RATES_CAT(name, RATES_SFX)
+#if RATES_W == 1
+#define RL double
+#define RM int
+#else
+#define RL lane8
+#define RM lmask8
+#endif
+
+/* A lane's own values (particle i). */
+struct RFN(rates_own) {
+  RL xi, yi, vxi, vyi, rhoi, Sxx, Syy, Sxy, ci, Rxi, Ryi, Rxyi;
+};
+/* A lane's sums over its neighbours. */
+struct RFN(rates_sum) {
+  RL l00, l01, l10, l11, m00, m01, m10, m11, ax, ay;
+};
+
+/* The term of neighbours j[0 .. W) (j != i) in the lanes `live`. */
+static inline __attribute__((always_inline)) void
+RFN(rates_pair)(const struct rates_ctx *c, const struct RFN(rates_own) *a,
+                struct RFN(rates_sum) *s, const uint32_t *j, const RM live, const int kt,
+                const int art) {
+  RL f[SPH_PD_USED]; /* the pair records of j (sph_rates_prepare) */
+  lane_load_fields(c->pd, SPH_PD_N, j, SPH_PD_USED, f);
+  const RL dx = a->xi - f[PD_X], dy = a->yi - f[PD_Y];
+  const RL r2 = dx * dx + dy * dy;
+  const RM m = lane_andnot(live, lane_ge(r2, c->supp2));
+  if (!lane_any(m)) return;
+  const RL r = lane_sqrt(r2);
+  const RL F = kernel_f_lanes(kt, c->k, r);
+  const RL gwx = F * dx, gwy = F * dy;
+  const RL mj = f[PD_M], rhoj = f[PD_RHO], Vj = f[PD_V];
+  const RM wall = lane_ne(f[PD_WALL], 0.0);
+  const RL dvx = f[PD_VX] - a->vxi, dvy = f[PD_VY] - a->vyi;
+  s->l00 = lane_add_if(m, s->l00, Vj * dvx * gwx);
+  s->l01 = lane_add_if(m, s->l01, Vj * dvx * gwy);
+  s->l10 = lane_add_if(m, s->l10, Vj * dvy * gwx);
+  s->l11 = lane_add_if(m, s->l11, Vj * dvy * gwy);
+  s->m00 = lane_sub_if(m, s->m00, Vj * dx * gwx);
+  s->m01 = lane_sub_if(m, s->m01, Vj * dx * gwy);
+  s->m10 = lane_sub_if(m, s->m10, Vj * dy * gwx);
+  s->m11 = lane_sub_if(m, s->m11, Vj * dy * gwy);
+  RL Txx = a->Sxx + f[PD_SXX];
+  RL Tyy = a->Syy + f[PD_SYY];
+  RL Txy = a->Sxy + f[PD_SXY];
+  const RL vdotx = -(dvx * dx + dvy * dy); /* v_ab . x_ab */
+  const RM mav = m & lane_lt(vdotx, 0.0);
+  if (lane_any(mav)) {
+    const RL mu = c->h * vdotx / (r2 + c->eta2);
+    const RL cj = lane_select(wall, a->ci, f[PD_CP]);
+    const double k_av = -c->av_a * 0.5;
+    const RL Pi = (k_av * (a->ci + cj) * mu + c->av_b * mu * mu) / (0.5 * (a->rhoi + rhoj));
+    Txx = lane_sub_if(mav, Txx, Pi);
+    Tyy = lane_sub_if(mav, Tyy, Pi);
+  }
+  if (art) {
+    const RL fa = lane_pow(kernel_w_lanes(kt, c->k, r) / c->w_dx, c->as_n);
+    Txx = Txx + (a->Rxi + lane_gather(m, c->p->as[0], j)) * fa;
+    Tyy = Tyy + (a->Ryi + lane_gather(m, c->p->as[1], j)) * fa;
+    Txy = Txy + (a->Rxyi + lane_gather(m, c->p->as[2], j)) * fa;
+  }
+  s->ax = lane_add_if(m, s->ax, mj * (Txx * gwx + Txy * gwy));
+  s->ay = lane_add_if(m, s->ay, mj * (Txy * gwx + Tyy * gwy));
+  const RM mrep = m & wall & lane_lt(r2, c->rep_r02);
+  if (c->rep && lane_any(mrep)) {
+    const RL t = 1.0 - r / c->rep_r0, fr = c->rep_k * t * t / r;
+    s->ax = lane_add_if(mrep, s->ax, fr * dx);
+    s->ay = lane_add_if(mrep, s->ay, fr * dy);
+  }
+  if (c->con) {
+    const RM mcon = lane_andnot(m, wall) & lane_lt(r2, c->con_r02) & lane_gt(r2, 0.0);
+    if (lane_any(mcon)) {
+      const RL t = 1.0 - r / c->con_r0, fc = c->con_k * t * t / r;
+      s->ax = lane_add_if(mcon, s->ax, fc * dx);
+      s->ay = lane_add_if(mcon, s->ay, fc * dy);
+    }
+  }
+}
+
+#if RATES_W == 1
+/* Soil particle i over its list (or the cell walk). */
+static inline __attribute__((always_inline)) void
+RFN(rates_one)(const struct rates_ctx *c, size_t i, const int kt, const int art) {
+  struct sph_sim *s = c->s;
+  struct sph_particles *p = c->p;
+  if (p->kind[i] != sph_kind_soil) return;
+  struct RFN(rates_own) a;
+  a.xi = p->x[0][i]; a.yi = p->x[1][i];
+  a.vxi = p->v[0][i]; a.vyi = p->v[1][i];
+  a.rhoi = p->rho[i];
+  const double ir2 = 1.0 / (a.rhoi * a.rhoi);
+  a.Sxx = p->sig[S_XX][i] * ir2; a.Syy = p->sig[S_YY][i] * ir2;
+  a.Sxy = p->sig[S_XY][i] * ir2;
+  a.ci = s->mat[p->material[i]].c_p;
+  a.Rxi = a.Ryi = a.Rxyi = 0;
+  if (art) { a.Rxi = p->as[0][i]; a.Ryi = p->as[1][i]; a.Rxyi = p->as[2][i]; }
+  struct RFN(rates_sum) u = {0};
+  if (c->nl) {
+    const uint32_t *nj = c->nl->j;
+    for (size_t q = c->nl->start[i]; q < c->nl->start[i + 1]; q++)
+      RFN(rates_pair)(c, &a, &u, nj + q, 1, kt, art);
+  } else {
+    struct grid_neighbour_ranges nr;
+    grid_neighbour_ranges(c->g, p->cell[i], &nr);
+    for (int rg = 0; rg < nr.n; rg++)
+      for (size_t j = nr.begin[rg]; j < nr.end[rg]; j++)
+        if (j != i) {
+          const uint32_t jj = (uint32_t)j;
+          RFN(rates_pair)(c, &a, &u, &jj, 1, kt, art);
+        }
+  }
+  const struct rates_out o = {u.l00, u.l01, u.l10, u.l11, u.m00, u.m01, u.m10, u.m11,
+                              u.ax,  u.ay,  a.vxi, a.vyi, a.rhoi};
+  rates_finish(c, i, &o);
+}
+#else
+/* The SPH_LANES soil particles of group g, one per lane. */
+static inline __attribute__((always_inline)) void
+RFN(rates_group)(const struct rates_ctx *c, size_t g, const int kt) {
+  const struct nlist_groups *gr = &c->nl->soil;
+  const uint32_t *gi = gr->i + (size_t)NLIST_LANES * g;
+  const uint32_t pad = (uint32_t)c->p->n;
+  unsigned bits = 0;
+  for (int l = 0; l < SPH_LANES; l++) bits |= (unsigned)(gi[l] != pad) << l;
+  const RM live = lane8_mask_bits(bits);
+  RL fi[SPH_PD_USED]; /* the lanes' own records: soil, so v, S and c_p are theirs */
+  lane_load_fields(c->pd, SPH_PD_N, gi, SPH_PD_USED, fi);
+  const RL zero = {0};
+  const struct RFN(rates_own) a = {
+      .xi = fi[PD_X], .yi = fi[PD_Y], .vxi = fi[PD_VX], .vyi = fi[PD_VY],
+      .rhoi = fi[PD_RHO], .Sxx = fi[PD_SXX], .Syy = fi[PD_SYY], .Sxy = fi[PD_SXY],
+      .ci = fi[PD_CP], .Rxi = zero, .Ryi = zero, .Rxyi = zero};
+  struct RFN(rates_sum) u = {zero, zero, zero, zero, zero, zero, zero, zero, zero, zero};
+  for (size_t row = gr->row[g]; row < gr->row[g + 1]; row++)
+    RFN(rates_pair)(c, &a, &u, gr->j + (size_t)NLIST_LANES * row, live, kt, 0);
+  for (int l = 0; l < SPH_LANES; l++) {
+    if (gi[l] == pad) continue;
+    const struct rates_out o = {u.l00[l], u.l01[l], u.l10[l], u.l11[l], u.m00[l],
+                                u.m01[l], u.m10[l], u.m11[l], u.ax[l],  u.ay[l],
+                                a.vxi[l], a.vyi[l], a.rhoi[l]};
+    rates_finish(c, gi[l], &o);
+  }
+}
+
+/* a group that straddles the range: its particles one by one (rare; kept
+ * out of line, so it costs the group loop no registers) */
+#define RATES_STRADDLE_KT(KT)                                                 \
+  static __attribute__((noinline)) void RFN(rates_straddle_##KT)(             \
+      const struct rates_ctx *c, const uint32_t *gi, size_t begin, size_t end) { \
+    const uint32_t pad = (uint32_t)c->p->n;                                   \
+    for (int l = 0; l < NLIST_LANES; l++)                                     \
+      if (gi[l] != pad && gi[l] >= begin && gi[l] < end)                      \
+        RATES_CAT(rates_one, RATES_SCALAR_SFX)(c, gi[l], sph_kernel_##KT, 0); \
+  }
+SPH_KERNELS(RATES_STRADDLE_KT)
+#undef RATES_STRADDLE_KT
+
+#define RATES_GROUPS_KT(KT)                                                   \
+  static void RFN(rates_groups_##KT)(const struct rates_ctx *c, size_t g0, size_t g1, \
+                                     size_t begin, size_t end) {              \
+    _Pragma("omp parallel for schedule(dynamic, 4)")                          \
+    for (size_t g = g0; g < g1; g++) {                                        \
+      const uint32_t *gi = c->nl->soil.i + (size_t)NLIST_LANES * g;           \
+      if (c->nl->soil.first[g] >= begin && c->nl->soil.last[g] < end) {       \
+        RFN(rates_group)(c, g, sph_kernel_##KT);                              \
+      } else {                                                                \
+        RFN(rates_straddle_##KT)(c, gi, begin, end);                          \
+      }                                                                       \
+    }                                                                         \
+  }
+SPH_KERNELS(RATES_GROUPS_KT)
+#undef RATES_GROUPS_KT
+
+void RFN(rates_groups)(const struct rates_ctx *c, size_t g0, size_t g1, size_t begin,
+                       size_t end) {
+  switch (c->k->type) { /* the kernel is chosen here, once per call */
+#define RATES_CASE(name)                                                      \
+  case sph_kernel_##name: RFN(rates_groups_##name)(c, g0, g1, begin, end); break;
+    SPH_KERNELS(RATES_CASE)
+#undef RATES_CASE
+  }
+}
+#endif
+
+#undef RL
+#undef RM
+#undef RFN
+#undef RATES_CAT
+#undef RATES_CAT_

@@ -1,0 +1,107 @@
+/* The symplectic Euler update (time/symplectic_euler.c), written once over
+ * lanes (core/lanes.h). No include guard: an instance per inclusion, with
+ * ADV_W 1 (double: the scalar update of one particle, the reference) or
+ * SPH_LANES (lane8: 8 consecutive particles, one per lane), ADV_SFX the
+ * suffix of its name. advance_<sfx>(s, i0, lanes, m) updates the soil
+ * lanes `lanes` of i0 .. i0 + W - 1, all of material m, and returns the
+ * wall contacts. A lane inside a box wall takes the scalar wall_contact
+ * (as the scalar update does: it tests the same); the model's update8
+ * where this is the AVX-512 variant and the model has one, else its update
+ * lane by lane. */
+#define ADV_CAT_(a, b) a##_##b
+#define ADV_CAT(a, b) ADV_CAT_(a, b)
+#if ADV_W == 1
+#define AL double
+#define AM int
+#define lane_load lane1_load
+#else
+#define AL lane8
+#define AM lmask8
+#define lane_load lane8_load
+#endif
+
+static inline __attribute__((always_inline)) long
+ADV_CAT(advance, ADV_SFX)(struct sph_sim *s, size_t i0, const AM lanes,
+                          const struct sph_material *m) {
+  struct sph_particles *p = &s->p;
+  const double dt = s->dt;
+  const AL vx = lane_load(p->v[0] + i0) + dt * lane_load(p->a[0] + i0);
+  const AL vy = lane_load(p->v[1] + i0) + dt * lane_load(p->a[1] + i0);
+  const AL x = lane_load(p->x[0] + i0) + dt * vx;
+  const AL y = lane_load(p->x[1] + i0) + dt * vy;
+  lane_store_if(lanes, p->v[0] + i0, vx);
+  lane_store_if(lanes, p->v[1] + i0, vy);
+  lane_store_if(lanes, p->x[0] + i0, x);
+  lane_store_if(lanes, p->x[1] + i0, y);
+  AM inside = lanes & 0; /* no lane */
+  for (int w = 0; w < s->nwalls; w++) {
+    const struct sph_wall *rw = &s->walls[w];
+    if (!rw->is_box) continue;
+    const double x0 = rw->box[0] + rw->disp[0], x1 = rw->box[1] + rw->disp[0];
+    const double y0 = rw->box[2] + rw->disp[1], y1 = rw->box[3] + rw->disp[1];
+    inside = inside | (lane_gt(x, x0) & lane_lt(x, x1) & lane_gt(y, y0) & lane_lt(y, y1));
+  }
+  inside = inside & lanes;
+  long contacts = 0;
+  if (lane_any(inside))
+    for (int l = 0; l < ADV_W; l++)
+      if (lane_mask_lane(inside, l))
+        contacts += wall_contact(s, &p->x[0][i0 + l], &p->x[1][i0 + l], &p->v[0][i0 + l],
+                                 &p->v[1][i0 + l]);
+  AL rho = lane_load(p->rho + i0) + dt * lane_load(p->drho + i0);
+  const double lo = s->cfg.density_min * m->rho0, hi = s->cfg.density_max * m->rho0;
+  rho = lane_select(lane_lt(rho, lo), lane_splat_as(rho, lo), rho);
+  rho = lane_select(lane_gt(rho, hi), lane_splat_as(rho, hi), rho);
+  lane_store_if(lanes, p->rho + i0, rho);
+  const AL l00 = lane_load(p->l[0] + i0), l01 = lane_load(p->l[1] + i0);
+  const AL l10 = lane_load(p->l[2] + i0), l11 = lane_load(p->l[3] + i0);
+  /* the model's update on arrays [component][lane] */
+  double sig[6][ADV_W], deps[6][ADV_W], dep[ADV_W];
+  const AL zero = lane_splat_as(l00, 0.0);
+  const AL de[6] = {dt * l00, dt * l11, zero, dt * 0.5 * (l01 + l10), zero, zero};
+  for (int q = 0; q < 6; q++) {
+    __builtin_memcpy(deps[q], &de[q], sizeof de[q]);
+    __builtin_memcpy(sig[q], p->sig[q] + i0, sizeof de[q]);
+  }
+#if ADV_W > 1 && defined(__AVX512F__)
+  if (m->model->update8) {
+    m->model->update8(&m->par, sig, (const double(*)[ADV_W])deps, p->eps_p + i0, dep, lanes);
+  } else
+#endif
+  {
+    for (int l = 0; l < ADV_W; l++) {
+      if (!lane_mask_lane(lanes, l)) continue;
+      double sl[6], dl[6];
+      for (int q = 0; q < 6; q++) { sl[q] = sig[q][l]; dl[q] = deps[q][l]; }
+      dep[l] = 0.0;
+      m->model->update(&m->par, sl, dl, p->eps_p[i0 + l], &dep[l]);
+      for (int q = 0; q < 6; q++) sig[q][l] = sl[q];
+    }
+  }
+  /* Jaumann: sigma += dt (w sigma - sigma w), w_xy = (l_xy - l_yx)/2 */
+  const AL w = 0.5 * (l01 - l10) * dt;
+  AL sxx, syy, sxy;
+  __builtin_memcpy(&sxx, sig[S_XX], sizeof sxx);
+  __builtin_memcpy(&syy, sig[S_YY], sizeof syy);
+  __builtin_memcpy(&sxy, sig[S_XY], sizeof sxy);
+  const AL nxx = sxx + 2.0 * w * sxy, nyy = syy - 2.0 * w * sxy, nxy = sxy + w * (syy - sxx);
+  __builtin_memcpy(sig[S_XX], &nxx, sizeof nxx);
+  __builtin_memcpy(sig[S_YY], &nyy, sizeof nyy);
+  __builtin_memcpy(sig[S_XY], &nxy, sizeof nxy);
+  for (int q = 0; q < 6; q++) {
+    AL v;
+    __builtin_memcpy(&v, sig[q], sizeof v);
+    lane_store_if(lanes, p->sig[q] + i0, v);
+  }
+  AL dp;
+  __builtin_memcpy(&dp, dep, sizeof dp);
+  lane_store_if(lanes, p->eps_p + i0, lane_load(p->eps_p + i0) + dp);
+  lane_store_if(lanes, p->dplastic + i0, dp / dt);
+  return contacts;
+}
+
+#undef AL
+#undef AM
+#undef lane_load
+#undef ADV_CAT
+#undef ADV_CAT_

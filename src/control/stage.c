@@ -75,7 +75,7 @@ static void check_blow_up(struct sph_sim *s, const struct blow_up_limits *l) {
   }
 }
 
-int stage_run(struct sph_sim *s, struct sph_output *out, const struct stage_ops *st) {
+static int stage_loop(struct sph_sim *s, struct sph_output *out, const struct stage_ops *st) {
   const struct sph_config *c = &s->cfg;
   const struct blow_up_limits lim = blow_up_limits(s);
   struct sph_progress pr;
@@ -91,4 +91,25 @@ int stage_run(struct sph_sim *s, struct sph_output *out, const struct stage_ops 
                     st->fraction ? st->fraction(s, st->ctx) : -1.0, 0);
   }
   return 0;
+}
+
+/* With the step's task graph and more than one thread, the whole stage
+ * runs inside one parallel region: the main thread drives the loop (the
+ * step's serial part, the hooks, output, MPI) and creates each step's
+ * tasks; the other threads wait at the region's end, running tasks as
+ * they come. A step then ends when its tasks are done, not when every
+ * thread has reached a barrier: a thread whose core another process holds
+ * delays the step only by the task it is running (a barrier per step
+ * waited a whole time slice for it). The module loops with their own
+ * `omp parallel for` (diagnostics, wall forces) run on the main thread
+ * there; the neighbour-list build is a taskloop. */
+int stage_run(struct sph_sim *s, struct sph_output *out, const struct stage_ops *st) {
+  if (!step_uses_team(s)) return stage_loop(s, out, st);
+  int rc = 0;
+#pragma omp parallel
+  {
+#pragma omp master
+    rc = stage_loop(s, out, st);
+  }
+  return rc;
 }

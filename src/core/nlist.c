@@ -1,6 +1,7 @@
 /* Neighbour lists from the one neighbour walk (core/nlist.h). */
 #include "sandsph/core/nlist.h"
 
+#include <omp.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -170,21 +171,38 @@ void nlist_build(struct sph_nlist *nl, const struct sph_grid *g,
   size_t *start = nl->start;
   start[0] = 0;
   size_t insup = 0;
+  /* Inside the stage's team (control/stage.c: only its main thread runs
+   * here) the loops are taskloops, which the waiting threads run; else
+   * parallel loops. Either way each i is walked alone: the same lists. */
+#define COUNT_ONE(i)                                                          \
+  do {                                                                        \
+    size_t c = 0, ns = 0;                                                     \
+    if ((i) >= owned_begin && (i) < owned_end) c = walk(g, p, (i), r2max, s2, NULL, &ns); \
+    start[(i) + 1] = c;                                                       \
+    insup += ns;                                                              \
+  } while (0)
+  if (omp_in_parallel()) {
+#pragma omp taskloop grainsize(256) reduction(+ : insup)
+    for (size_t i = 0; i < n; i++) COUNT_ONE(i);
+  } else {
 #pragma omp parallel for schedule(dynamic, 256) reduction(+ : insup)
-  for (size_t i = 0; i < n; i++) {
-    size_t c = 0, ns = 0;
-    if (i >= owned_begin && i < owned_end) c = walk(g, p, i, r2max, s2, NULL, &ns);
-    start[i + 1] = c;
-    insup += ns;
+    for (size_t i = 0; i < n; i++) COUNT_ONE(i);
   }
+#undef COUNT_ONE
   for (size_t i = 0; i < n; i++) start[i + 1] += start[i];
   if (nl->cap_j < start[n] + 1) {
     nl->cap_j = start[n] + start[n] / 8 + 1;
     nl->j = sph_realloc(nl->j, nl->cap_j * sizeof *nl->j);
   }
+  if (omp_in_parallel()) {
+#pragma omp taskloop grainsize(256)
+    for (size_t i = owned_begin; i < owned_end; i++)
+      walk(g, p, i, r2max, s2, nl->j + start[i], NULL);
+  } else {
 #pragma omp parallel for schedule(dynamic, 256)
-  for (size_t i = owned_begin; i < owned_end; i++)
-    walk(g, p, i, r2max, s2, nl->j + start[i], NULL);
+    for (size_t i = owned_begin; i < owned_end; i++)
+      walk(g, p, i, r2max, s2, nl->j + start[i], NULL);
+  }
   nl->pairs_in_support = insup;
   build_groups(&nl->soil, nl, g, p, 0);
   build_groups(&nl->walls, nl, g, p, 1);

@@ -401,6 +401,15 @@ static void step_graph(struct sph_sim *s, int nb, double t_new, int has_halo) {
   }
 }
 
+static int tasks_allowed(const struct sph_sim *s) {
+  return s->par.mpi_thread_level >= MPI_THREAD_SERIALIZED ||
+         (omp_get_max_threads() == 1 && !getenv("SANDSPH_NO_TASKS"));
+}
+
+int step_uses_team(const struct sph_sim *s) {
+  return tasks_allowed(s) && omp_get_max_threads() > 1;
+}
+
 /* One step. With MPI below SERIALIZED (SANDSPH_NO_TASKS=1 asks for
  * FUNNELED, app/main.c) and more than one thread, a task's MPI call could
  * come from a thread other than the main one: the passes then run in
@@ -409,8 +418,7 @@ void step_advance(struct sph_sim *s) {
   struct sph_particles *p = &s->p;
   struct sph_tasks *tk = &s->par.tasks;
   const int nb = block_count(s);
-  const int tasks = s->par.mpi_thread_level >= MPI_THREAD_SERIALIZED ||
-                    (omp_get_max_threads() == 1 && !getenv("SANDSPH_NO_TASKS"));
+  const int tasks = tasks_allowed(s);
   double (*mx)[4] = tk->maxima;
   size_t *bad = tk->bad;
   double t_halo = 0.0;
@@ -443,14 +451,18 @@ void step_advance(struct sph_sim *s) {
     for (int k = 0; k < nb; k++) tk->block_s[k] = 0.0;
     double halo_busy0 = 0.0;
     for (int t = 0; t < tk->nthreads; t++) halo_busy0 += tk->busy[t][SPH_PHASE_HALO];
-#pragma omp parallel
-    {
-      const double r0 = MPI_Wtime();
-#pragma omp single
+    const double r0 = MPI_Wtime();
+    if (omp_in_parallel()) { /* the stage's team (control/stage.c): this is its main thread */
+#pragma omp taskgroup
       step_graph(s, nb, t_new, has_halo);
-      const int th = omp_get_thread_num();
-      if (th < tk->nthreads) tk->busy[th][SPH_PHASE_N] += MPI_Wtime() - r0;
+    } else {
+#pragma omp parallel
+#pragma omp single nowait
+      step_graph(s, nb, t_new, has_halo);
     }
+    /* every thread was in the graph (running its tasks or idle) meanwhile */
+    const double in_graph = MPI_Wtime() - r0;
+    for (int t = 0; t < tk->nthreads; t++) tk->busy[t][SPH_PHASE_N] += in_graph;
     double halo_busy1 = 0.0;
     for (int t = 0; t < tk->nthreads; t++) halo_busy1 += tk->busy[t][SPH_PHASE_HALO];
     t_halo += halo_busy1 - halo_busy0;

@@ -9,6 +9,10 @@
 #include "sandsph/state/sim.h"
 
 void step_advance(struct sph_sim *s);
+/* Whether a stage should run inside one parallel region whose main thread
+ * calls step_advance (the task graph with more than one thread): see
+ * control/stage.c. */
+int step_uses_team(const struct sph_sim *s);
 /* Allocates the task bookkeeping (after the grid is set). */
 void step_init(struct sph_sim *s);
 void step_free(struct sph_sim *s);

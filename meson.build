@@ -8,12 +8,25 @@ project('sandsph', 'c',
 cc = meson.get_compiler('c')
 
 # ---- dependencies: all found here, in one place -------------------------
-mpi_dep = dependency('mpi', language: 'c')
+# -Dsmpi=true: SimGrid's SMPI instead of Open MPI, with the flags smpicc
+# adds (Meson cannot identify smpicc itself: its --version prints SimGrid's);
+# the program is a shared object that smpirun loads (benchmarks/scaling_sim).
+# The parallel HDF5 and hypre of Debian link Open MPI, so neither is used and
+# only the modules below io are built (src/meson.build).
+smpi = get_option('smpi')
+if smpi
+  simgrid_dep = dependency('simgrid')
+  smpi_inc = simgrid_dep.get_variable(pkgconfig: 'includedir') / 'smpi'
+  mpi_dep = declare_dependency(dependencies: simgrid_dep,
+    compile_args: ['-I' + smpi_inc, '-include', smpi_inc / 'smpi_helpers.h', '-fPIC'])
+else
+  mpi_dep = dependency('mpi', language: 'c')
+endif
 omp_dep = dependency('openmp')
 inih_dep = dependency('inih')
 m_dep = cc.find_library('m')
-hdf5_dep = dependency('hdf5', language: 'c')
-if cc.get_define('H5_HAVE_PARALLEL', prefix: '#include <H5pubconf.h>',
+hdf5_dep = smpi ? dependency('', required: false) : dependency('hdf5', language: 'c')
+if not smpi and cc.get_define('H5_HAVE_PARALLEL', prefix: '#include <H5pubconf.h>',
                  dependencies: [hdf5_dep, mpi_dep]) == ''
   error('HDF5 was found but it is the serial build: sandsph needs parallel HDF5 ' +
         '(Debian: apt-get install libhdf5-openmpi-dev)')
@@ -21,7 +34,9 @@ endif
 
 # hypre ships no pkg-config file on Debian: find the library and headers.
 hypre_dep = dependency('HYPRE', required: false)
-if not hypre_dep.found()
+if smpi
+  hypre_dep = dependency('', required: false)
+elif not hypre_dep.found()
   hypre_lib = cc.find_library('HYPRE', required: get_option('hypre'))
   if hypre_lib.found()
     hypre_inc = include_directories('/usr/include/hypre', is_system: true)
@@ -70,12 +85,14 @@ vcs = vcs_tag(input: 'src/version.h.in', output: 'version.h',
 configure_file(output: 'sandsph_config.h', configuration: conf)
 
 inc = include_directories('include', '.')
-deps = [mpi_dep, omp_dep, inih_dep, m_dep, hdf5_dep]
+deps = [mpi_dep, omp_dep, inih_dep, m_dep] + (smpi ? [] : [hdf5_dep])
 if hypre_dep.found()
   deps += hypre_dep
 endif
 
 python3_build = find_program('python3')  # build-time scripts (stdlib only)
 subdir('src')
-subdir('tests')
+if not smpi
+  subdir('tests')
+endif
 subdir('benchmarks')

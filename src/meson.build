@@ -17,7 +17,7 @@ module_uses = {
   'sph': ['core', 'kernel', 'state'],
   'time': ['core', 'constitutive', 'config', 'state'],
   'parallel': ['core', 'state', 'walls', 'sph', 'time'],
-  'scene': ['core', 'config', 'state', 'walls', 'parallel'],
+  'scene': ['core', 'config', 'state', 'walls', 'time', 'parallel'],
   'io': ['core', 'config', 'state', 'parallel'],
   'control': ['core', 'state', 'parallel', 'io'],
   'geostatic': ['core', 'state', 'walls', 'sph', 'parallel', 'io', 'control'],
@@ -46,7 +46,7 @@ module_sources = {
                 'time/symplectic_euler_avx512.c', 'time/timestep.c'),
   'parallel': files('parallel/decomposition.c', 'parallel/halo.c', 'parallel/diagnostics.c',
                     'parallel/wall_forces.c', 'parallel/step.c'),
-  'scene': files('scene/scene.c'),
+  'scene': files('scene/scene.c', 'scene/setup.c'),
   'io': files('io/h5.c', 'io/rundir.c', 'io/snapshot.c', 'io/stress_invariants.c', 'io/resume.c',
               'io/xdmf.c', 'io/series.c', 'io/checkpoint.c',
               'io/timings.c'),
@@ -66,9 +66,12 @@ module_external = {
   'control': [], 'geostatic': hypre_dep.found() ? [hypre_dep] : [], 'run': [], 'app': [omp_dep],
 }
 
+# the SMPI build (-Dsmpi=true): the modules below io only
+smpi_modules = ['core', 'kernel', 'constitutive', 'config', 'state', 'walls', 'sph', 'time',
+                'parallel', 'scene']
 module_dep = {}
 foreach m : module_order
-  if m == 'app'
+  if m == 'app' or (smpi and m not in smpi_modules)
     continue
   endif
   uses = []
@@ -81,6 +84,7 @@ foreach m : module_order
                                        dependencies: uses + module_external[m])}
 endforeach
 
+if not smpi
 # every module, for the tests and tools that link the whole library
 sandsph_dep = declare_dependency(dependencies: [module_dep['run'], module_dep['analytic']])
 
@@ -90,6 +94,7 @@ foreach u : module_uses['app']
 endforeach
 sandsph_exe = executable('sandsph', 'app/main.c', vcs,
   dependencies: app_uses + module_external['app'], install: true)
+endif
 
 layering_args = []
 foreach m : module_order

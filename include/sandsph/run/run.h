@@ -6,9 +6,9 @@
 #include "sandsph/io/output.h"
 #include "sandsph/state/sim.h"
 
-/* Registers the plug-ins that own config keys (the wall shapes) with the
- * schema: first thing in any program that loads or documents a config. */
-void sandsph_register_plugins(void);
+/* sandsph_register_plugins: first thing in any program that loads or
+ * documents a config (scene/setup.h). */
+#include "sandsph/scene/setup.h"
 
 /* Builds the particles of the scene and the decomposition. Input errors
  * are reported as file:line and make it return non-zero on every rank. */

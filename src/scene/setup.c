@@ -1,0 +1,83 @@
+/* The state of a run from its config: materials through their
+ * constitutive model, kernel, gravity, grid, walls, the scene's particles
+ * and the first decomposition. */
+#include "sandsph/scene/setup.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "sandsph/core/error.h"
+#include "sandsph/parallel/halo.h"
+#include "sandsph/parallel/step.h"
+#include "sandsph/scene/scene.h"
+#include "sandsph/time/integrator.h"
+#include "sandsph/walls/shapes.h"
+#include "sandsph/walls/walls.h"
+
+void sandsph_register_plugins(void) {
+  config_register_models();
+  walls_register_shapes();
+}
+
+int scene_setup(struct sph_sim *s, const struct sph_config *cfg, MPI_Comm comm, int quiet) {
+  memset(s, 0, sizeof *s);
+  s->cfg = *cfg;
+  s->comm = comm;
+  s->quiet = quiet;
+  MPI_Comm_rank(comm, &s->rank);
+  MPI_Comm_size(comm, &s->nranks);
+  particles_init(&s->p);
+  s->nmat = cfg->nmaterials;
+  s->c_max = 0.0;
+  for (int m = 0; m < cfg->nmaterials; m++) {
+    const struct sph_material_config *mc = &cfg->materials[m];
+    struct sph_material *mat = &s->mat[m];
+    struct constitutive_input in;
+    config_constitutive_input(mc, &in);
+    mat->model = constitutive_model(mc->model);
+    if (!mat->model) sph_error("material %s: unknown constitutive model %d", mc->name, mc->model);
+    mat->model->init(&mat->par, &in);
+    mat->model->moduli(&mat->par, &mat->K, &mat->G);
+    mat->rho0 = mc->density;
+    mat->c_p = sqrt((mat->K + 4.0 * mat->G / 3.0) / mc->density);
+    if (mat->c_p > s->c_max) s->c_max = mat->c_p;
+  }
+  s->integrator = integrator_select(cfg);
+  if (!s->integrator) return 1;
+  s->spacing = cfg->spacing;
+  s->h = cfg->h_over_spacing * cfg->spacing;
+  kernel_init(&s->kern, cfg->kernel, 2, s->h);
+  sim_set_gravity(s, 0.0);
+  s->wall_rho = cfg->materials[0].density;
+  s->skin = s->kern.support * cfg->neighbour_skin;
+  grid_init(&s->grid, cfg->domain, s->kern.support + s->skin, cfg->periodic_x);
+  walls_init(s);
+  int nerr = 0;
+  scene_build(s, &nerr);
+  if (nerr) return nerr;
+  halo_rebuild(s);
+  double ylo = 1e300, yhi = -1e300;
+  for (size_t i = sim_owned_begin(s); i < sim_owned_end(s); i++)
+    if (s->p.kind[i] == sph_kind_soil) {
+      if (s->p.x[1][i] < ylo) ylo = s->p.x[1][i];
+      if (s->p.x[1][i] > yhi) yhi = s->p.x[1][i];
+    }
+  yhi = -yhi;
+  MPI_Allreduce(MPI_IN_PLACE, &ylo, 1, MPI_DOUBLE, MPI_MIN, comm);
+  MPI_Allreduce(MPI_IN_PLACE, &yhi, 1, MPI_DOUBLE, MPI_MIN, comm);
+  s->domain_height = -yhi - ylo + s->spacing;
+  MPI_Query_thread(&s->par.mpi_thread_level);
+  step_init(s);
+  s->stage = cfg->geostatic_enabled ? sph_stage_geostatic : sph_stage_push;
+  walls_set_motion(s, 0.0, &s->shortening);
+  return 0;
+}
+
+void scene_free(struct sph_sim *s) {
+  particles_free(&s->p);
+  grid_free(&s->grid);
+  halo_free(&s->par.halo);
+  free(s->par.col_bounds);
+  step_free(s);
+  s->par.col_bounds = NULL;
+}

@@ -2,6 +2,7 @@
  * from its principal stresses; the pair term is in rates.c. */
 #include <math.h>
 
+#include "sandsph/core/omp_loop.h"
 #include "sandsph/sph/rates.h"
 
 /* Gray-Monaghan R from the stress of the particles [begin, end): for a
@@ -11,7 +12,7 @@ void artificial_stress_compute(struct sph_sim *s, size_t begin, size_t end) {
   struct sph_particles *p = &s->p;
   const double eps = s->cfg.as_epsilon;
   if (!s->cfg.artificial_stress) return;
-#pragma omp parallel for schedule(static)
+  SPH_PARALLEL_FOR("omp parallel for schedule(static)",
   for (size_t i = begin; i < end; i++) {
     double sxx = p->sig[S_XX][i], syy = p->sig[S_YY][i], sxy = p->sig[S_XY][i];
     double c = 0.5 * (sxx + syy), d = 0.5 * (sxx - syy);
@@ -24,5 +25,5 @@ void artificial_stress_compute(struct sph_sim *s, size_t begin, size_t end) {
     p->as[0][i] = ct * ct * R1 + st * st * R2;
     p->as[1][i] = st * st * R1 + ct * ct * R2;
     p->as[2][i] = ct * st * (R1 - R2);
-  }
+  });
 }

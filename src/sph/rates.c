@@ -19,6 +19,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "sandsph/core/omp_loop.h"
 #include "sandsph/core/error.h"
 #include "sandsph/core/simd.h"
 #include "rates_internal.h"
@@ -59,7 +60,7 @@ void sph_rates_prepare(struct sph_sim *s, size_t begin, size_t end) {
   const struct sph_nlist *nl = s->nlist.valid ? &s->nlist : NULL;
   if (end > p->n || p->n + 1 > s->pd.cap)
     sph_error("sph_rates_prepare: %zu particles, room for %zu", p->n, s->pd.cap);
-#pragma omp parallel for schedule(static)
+SPH_PARALLEL_FOR("omp parallel for schedule(static)",
   for (size_t j = begin; j < end; j++) {
     double *q = rec + SPH_PD_N * j;
     const int wall = p->kind[j] == sph_kind_wall;
@@ -77,7 +78,7 @@ void sph_rates_prepare(struct sph_sim *s, size_t begin, size_t end) {
     q[PD_RHO] = rhoj;
     q[PD_CP] = wall ? 0.0 : s->mat[p->material[j]].c_p;
     q[PD_WALL] = wall ? 1.0 : 0.0;
-  }
+  });
 }
 
 void sph_rates_compute(struct sph_sim *s, size_t begin, size_t end) {
@@ -117,8 +118,8 @@ void sph_rates_compute(struct sph_sim *s, size_t begin, size_t end) {
   }
   /* the kernel and the artificial stress are chosen here, once per call */
 #define RATES_LOOP(KT, ART)                                                   \
-  _Pragma("omp parallel for schedule(dynamic, 64)")                           \
-  for (size_t i = begin; i < end; i++) rates_one_scalar(&c, i, KT, ART)
+  SPH_PARALLEL_FOR("omp parallel for schedule(dynamic, 64)",                  \
+                   for (size_t i = begin; i < end; i++) rates_one_scalar(&c, i, KT, ART);)
 #define KERNEL_DISPATCH_BODY(KT)                                              \
   if (s->cfg.artificial_stress) { RATES_LOOP(KT, 1); } else { RATES_LOOP(KT, 0); }
   KERNEL_DISPATCH(c.k->type)

@@ -11,6 +11,7 @@
  * its own list order with the same operations; a lane's term is masked
  * off where the scalar loop returns early or skips it (lane_any tests let
  * W = 1 branch as before). */
+#include "sandsph/core/omp_loop.h"
 #define RATES_CAT_(a, b) a##_##b
 #define RATES_CAT(a, b) RATES_CAT_(a, b)
 #define RFN(name) RATES_CAT(name, RATES_SFX)
@@ -174,7 +175,7 @@ SPH_KERNELS(RATES_STRADDLE_KT)
 #define RATES_GROUPS_KT(KT)                                                   \
   static void RFN(rates_groups_##KT)(const struct rates_ctx *c, size_t g0, size_t g1, \
                                      size_t begin, size_t end) {              \
-    _Pragma("omp parallel for schedule(dynamic, 4)")                          \
+    SPH_PARALLEL_FOR("omp parallel for schedule(dynamic, 4)",                          \
     for (size_t g = g0; g < g1; g++) {                                        \
       const uint32_t *gi = c->nl->soil.i + (size_t)NLIST_LANES * g;           \
       if (c->nl->soil.first[g] >= begin && c->nl->soil.last[g] < end) {       \
@@ -182,7 +183,7 @@ SPH_KERNELS(RATES_STRADDLE_KT)
       } else {                                                                \
         RFN(rates_straddle_##KT)(c, gi, begin, end);                          \
       }                                                                       \
-    }                                                                         \
+    });                                                                         \
   }
 SPH_KERNELS(RATES_GROUPS_KT)
 #undef RATES_GROUPS_KT

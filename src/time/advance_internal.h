@@ -6,6 +6,7 @@
 
 #include <string.h>
 
+#include "sandsph/core/omp_loop.h"
 #include "sandsph/core/lanes.h"
 #include "sandsph/core/simd.h"
 #include "sandsph/time/integrator.h"
@@ -45,7 +46,7 @@ static inline int wall_contact(const struct sph_sim *s, double *x, double *y, do
     struct sph_particles *p = &s->p;                                          \
     long contacts = 0;                                                        \
     const size_t nblk = (end - begin) / SPH_LANES;                            \
-    _Pragma("omp parallel for schedule(static) reduction(+ : contacts)")      \
+    SPH_PARALLEL_FOR("omp parallel for schedule(static) reduction(+ : contacts)",      \
     for (size_t k = 0; k < nblk; k++) {                                       \
       const size_t i0 = begin + SPH_LANES * k;                                \
       unsigned bits = 0;                                                      \
@@ -64,7 +65,7 @@ static inline int wall_contact(const struct sph_sim *s, double *x, double *y, do
       for (int l = 0; l < SPH_LANES; l++)                                     \
         if (bits & (1u << l))                                                 \
           contacts += advance_one(s, i0 + l, 1, &s->mat[p->material[i0 + l]]); \
-    }                                                                         \
+    });                                                                         \
     for (size_t i = begin + SPH_LANES * nblk; i < end; i++)                   \
       if (p->kind[i] == sph_kind_soil)                                        \
         contacts += advance_one(s, i, 1, &s->mat[p->material[i]]);            \

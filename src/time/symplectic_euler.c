@@ -4,6 +4,7 @@
  * then the Jaumann rotation. */
 #include <math.h>
 
+#include "sandsph/core/omp_loop.h"
 #include "sandsph/core/error.h"
 #include "advance_internal.h"
 
@@ -32,9 +33,9 @@ static void symplectic_euler_advance(struct sph_sim *s, size_t begin, size_t end
 #endif
   case SPH_LANES_PORTABLE: contacts = advance_blocks_portable(s, begin, end); break;
   default: {
-#pragma omp parallel for schedule(static) reduction(+ : contacts)
+SPH_PARALLEL_FOR("omp parallel for schedule(static) reduction(+ : contacts)",
     for (size_t i = begin; i < end; i++)
-      if (p->kind[i] == sph_kind_soil) contacts += advance_one(s, i, 1, &s->mat[p->material[i]]);
+      if (p->kind[i] == sph_kind_soil) contacts += advance_one(s, i, 1, &s->mat[p->material[i]]););
   }
   }
 #pragma omp atomic

@@ -8,6 +8,7 @@
  * AVX-512 (core/simd.h) 8 walls at a time, one per lane, the same bits. */
 #include <math.h>
 
+#include "sandsph/core/omp_loop.h"
 #include "sandsph/walls/conditions.h"
 #include "sandsph/walls/walls.h"
 #include "sandsph/core/simd.h"
@@ -207,8 +208,8 @@ extrapolate_group8(const struct extrapolate_ctx *c, size_t g, const int kt) {
       return 0;                                                               \
     size_t g0, g1;                                                            \
     nlist_group_range(&nl->walls, begin, end, &g0, &g1);                      \
-    _Pragma("omp parallel for schedule(dynamic, 4)")                          \
-    for (size_t g = g0; g < g1; g++) extrapolate_group8(c, g, sph_kernel_##KT); \
+    SPH_PARALLEL_FOR("omp parallel for schedule(dynamic, 4)",                          \
+    for (size_t g = g0; g < g1; g++) extrapolate_group8(c, g, sph_kernel_##KT);); \
     size_t f0 = 0, f1 = nl->nfar; /* the far walls in [begin, end) */         \
     while (f0 < f1) {                                                         \
       const size_t mid = (f0 + f1) / 2;                                       \
@@ -243,8 +244,8 @@ void walls_extrapolate(struct sph_sim *s, size_t begin, size_t end) {
 #endif
   /* the kernel is chosen here, once per call */
 #define KERNEL_DISPATCH_BODY(KT)                                              \
-  _Pragma("omp parallel for schedule(dynamic, 64)")                           \
-  for (size_t i = begin; i < end; i++) extrapolate_one(&c, i, KT)
+  SPH_PARALLEL_FOR("omp parallel for schedule(dynamic, 64)",                  \
+                   for (size_t i = begin; i < end; i++) extrapolate_one(&c, i, KT);)
   KERNEL_DISPATCH(c.k->type)
 #undef KERNEL_DISPATCH_BODY
 }

@@ -5,7 +5,8 @@
 # target), fails the build on an #include of an undeclared module or on a
 # cycle, naming the file and line.
 module_order = ['core', 'kernel', 'constitutive', 'analytic', 'config', 'state', 'walls',
-                'sph', 'time', 'parallel', 'scene', 'io', 'control', 'geostatic', 'run', 'app']
+                'sph', 'time', 'parallel', 'process', 'scene', 'io', 'control', 'geostatic', 'run',
+                'app']
 module_uses = {
   'core': [],
   'kernel': ['core'],
@@ -17,11 +18,13 @@ module_uses = {
   'sph': ['core', 'kernel', 'state'],
   'time': ['core', 'constitutive', 'config', 'state'],
   'parallel': ['core', 'state', 'walls', 'sph', 'time'],
-  'scene': ['core', 'config', 'state', 'walls', 'time', 'parallel'],
+  'process': ['core', 'config', 'state', 'parallel'],
+  'scene': ['core', 'config', 'state', 'walls', 'time', 'parallel', 'process'],
   'io': ['core', 'config', 'state', 'parallel'],
   'control': ['core', 'state', 'parallel', 'io'],
   'geostatic': ['core', 'state', 'walls', 'sph', 'parallel', 'io', 'control'],
-  'run': ['core', 'state', 'walls', 'time', 'parallel', 'scene', 'io', 'control', 'geostatic'],
+  'run': ['core', 'state', 'walls', 'time', 'parallel', 'process', 'scene', 'io', 'control',
+          'geostatic'],
   'app': ['core', 'config', 'io', 'control', 'run'],
 }
 module_sources = {
@@ -46,7 +49,9 @@ module_sources = {
                 'time/symplectic_euler_avx512.c', 'time/timestep.c'),
   'parallel': files('parallel/decomposition.c', 'parallel/halo.c', 'parallel/diagnostics.c',
                     'parallel/wall_forces.c', 'parallel/step.c'),
-  'scene': files('scene/scene.c', 'scene/setup.c'),
+  'process': files('process/processes.c', 'process/process_sedimentation.c',
+                   'process/process_erosion.c', 'process/process_remove_wall.c'),
+  'scene': files('scene/scene.c', 'scene/setup.c', 'scene/jitter.c'),
   'io': files('io/h5.c', 'io/rundir.c', 'io/snapshot.c', 'io/stress_invariants.c', 'io/resume.c',
               'io/xdmf.c', 'io/series.c', 'io/checkpoint.c',
               'io/timings.c'),
@@ -62,13 +67,13 @@ module_sources = {
 module_external = {
   'core': [mpi_dep, m_dep, omp_dep], 'kernel': [m_dep], 'constitutive': [m_dep], 'analytic': [m_dep],
   'config': [inih_dep, m_dep], 'state': [mpi_dep], 'walls': [omp_dep], 'sph': [omp_dep],
-  'time': [omp_dep], 'parallel': [mpi_dep, omp_dep], 'scene': [], 'io': [hdf5_dep, omp_dep],
+  'time': [omp_dep], 'parallel': [mpi_dep, omp_dep], 'process': [m_dep], 'scene': [], 'io': [hdf5_dep, omp_dep],
   'control': [], 'geostatic': hypre_dep.found() ? [hypre_dep] : [], 'run': [], 'app': [omp_dep],
 }
 
 # the SMPI build (-Dsmpi=true): the modules below io only
 smpi_modules = ['core', 'kernel', 'constitutive', 'config', 'state', 'walls', 'sph', 'time',
-                'parallel', 'scene']
+                'parallel', 'process', 'scene']
 module_dep = {}
 foreach m : module_order
   if m == 'app' or (smpi and m not in smpi_modules)

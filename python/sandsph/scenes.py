@@ -903,6 +903,260 @@ series_interval = %d
        num(0.1575 + b), num(b), num(t_end / 3), 200 if quick else 4000)
 
 
+# ---------------------------------------------------------------- worked examples
+
+EXAMPLE_HEAD = """\
+; Worked example of docs/building_scenes.md (%s): small and cheap, quick
+; settings (spacing 2.5 mm, E = 0.2 MPa); not a paper scene, no twin.
+; Test config-scene-examples checks it and runs it for 20 steps.
+"""
+
+
+def example(kind):
+    """The small scenes of docs/building_scenes.md, one per kind of set-up
+    (`regions`, `walls`, `gate`); all at the quick spacing and modulus."""
+    d = QUICK.spacing
+    b = 3 * d
+    yg = young(QUICK.young)
+    if kind == "regions":
+        return EXAMPLE_HEAD % "regions, materials, priorities, markers, the K0 stage" + """\
+; A 12 cm pack of two materials: a sand layer with a weak basal layer
+; (priority 1 over the sand) and a microbead wedge on top (a polygon,
+; its markers continuing the sand's by marker_offset), pushed 1 cm by the
+; wall at x max. The initial stress comes from the K0 method (no damped
+; relaxation), so the push starts after a few settle steps.
+
+[run]
+name = example_regions
+shortening = 0.01
+
+[domain]
+xmin = 0.0
+xmax = 0.15
+ymin = 0.0
+ymax = 0.08
+
+[particles]
+spacing = %s
+
+[material.sand]
+young = %s
+
+[material.weak_base]
+; a weak decollement: phi = 10
+young = %s
+friction = 10
+
+[material.microbeads]
+young = %s
+friction = 21
+
+[region.layer]
+material = sand
+shape = box
+box = %s 0.1275 %s 0.03
+marker_thickness = 0.005
+
+[region.weak]
+; inside the layer's box: the higher priority takes the overlap
+material = weak_base
+shape = box
+box = %s 0.1275 %s 0.0125
+priority = 1
+
+[region.wedge]
+; on top of the layer, its markers numbered on from the layer's 5
+material = microbeads
+shape = polygon
+vertices = 0.0775 0.03  0.1275 0.03  0.1275 0.045
+marker_thickness = 0.005
+marker_offset = 5
+
+[wall.base]
+shape = box
+box = 0 0.15 0 %s
+
+[wall.left]
+shape = box
+box = 0 %s %s 0.07
+
+[wall.pusher]
+shape = box
+box = 0.1275 0.135 0.0 0.07     ; down into the base: no gap at the corner
+velocity = -0.02 0
+ramp_time = 0.05
+
+[geostatic]
+method = k0
+k0 = jaky
+settle_steps = 100
+
+[analysis]
+pusher = wall.pusher
+
+[output]
+snapshot_shortening = 0.005
+""" % (num(d), yg, yg, yg, num(b), num(b), num(b), num(b), num(b), num(b), num(b))
+    if kind == "walls":
+        return EXAMPLE_HEAD % "every wall shape and wall condition" + """\
+; A 3 cm sand layer pushed 1 cm by a polygon backstop (a filled rigid
+; body, named as the analysis' pusher) over a Coulomb base (phi_b = 20),
+; against a free-slip left wall, with a fixed circle (a rigid disc) in
+; the sand and a segment ramp under its left end.
+
+[run]
+name = example_walls
+shortening = 0.01
+
+[domain]
+xmin = 0.0
+xmax = 0.2
+ymin = 0.0
+ymax = 0.08
+
+[particles]
+spacing = %s
+
+[material.sand]
+young = %s
+
+[region.layer]
+material = sand
+shape = box
+box = %s 0.16 %s 0.0375
+marker_thickness = 0.005
+
+[wall.base]
+shape = box
+box = 0 0.2 0 %s
+slip = coulomb
+friction_angle = 20
+
+[wall.left]
+shape = box
+box = 0 %s %s 0.07
+slip = freeslip
+
+[wall.ramp]
+; three layers below the line from (0.0075, 0.0225) down to (0.05, 0.015)
+shape = segment
+segment = %s 0.0225  0.05 0.015
+side = right
+
+[wall.disc]
+shape = circle
+centre = 0.1 0.0225
+radius = 0.006
+
+[wall.backstop]
+; a block with a 60 degree face towards the sand
+shape = polygon
+vertices = 0.16 %s  0.2 %s  0.2 0.07  0.18 0.07
+velocity = -0.02 0
+ramp_time = 0.05
+
+[analysis]
+pusher = wall.backstop
+
+[output]
+snapshot_shortening = 0.005
+""" % (num(d), yg, num(b), num(b), num(b), num(b), num(b), num(b), num(b), num(b))
+    if kind == "gate":
+        return EXAMPLE_HEAD % "a wall motion that stops: a gate lifted out" + """\
+; A release experiment: a 5 x 5 cm sand column held by a thin gate at
+; its right, which is lifted along its own face at 5 m/s (a lab gate,
+; not a quasi-static push) and rests after 6 cm of travel, above the sand;
+; the column then collapses onto the base for the rest of the 0.2 s.
+
+[run]
+name = example_gate
+end_time = 0.2
+
+[domain]
+xmin = 0.0
+xmax = 0.2
+ymin = 0.0
+ymax = 0.14
+
+[particles]
+spacing = %s
+
+[material.sand]
+young = %s
+
+[region.column]
+material = sand
+shape = box
+box = %s 0.0575 %s 0.0575
+marker_thickness = 0.005
+
+[wall.base]
+shape = box
+box = 0 0.2 0 %s
+
+[wall.left]
+shape = box
+box = 0 %s %s 0.07
+
+[wall.gate]
+shape = box
+box = 0.0575 0.065 %s 0.07
+velocity = 0 5
+stop_travel = 0.06
+
+[output]
+snapshot_time = 0.05
+""" % (num(d), yg, num(b), num(b), num(b), num(b), num(b), num(b))
+    raise KeyError(kind)
+
+
+# ------------------------------------------- syn-tectonic processes
+
+PROCESSES = {
+    "sedimentation": """
+[process.sediment]
+; syn-tectonic sedimentation: every 1 cm of shortening, from 1 cm on,
+; the lows (foreland, piggy-back basins) are filled up to 2.5 cm below
+; the wedge's highest point (the base level rises as the wedge grows)
+; with new quartz sand of marker 20, at rest in its geostatic state
+; (src/process/process_sedimentation.c)
+kind = sedimentation
+material = quartz_sand
+marker = 20
+every = shortening
+start = 0.01
+interval = 0.01
+surface = fill_lows
+margin = 0.025
+""",
+    "erosion": """
+[process.erode]
+; syn-tectonic erosion: every 1 cm of shortening, from 1 cm on, the sand
+; above 6.5 cm (about the height the wedge's crest passes by 3 cm of
+; shortening) is removed (src/process/process_erosion.c)
+kind = erosion
+every = shortening
+start = 0.01
+interval = 0.01
+surface = flat
+level = 0.065
+""",
+}
+
+
+def shortening_process(kind, res):
+    """The shortening benchmark (layer_box 'shortening') with a timed
+    process of the push stage: syn-tectonic sedimentation or erosion
+    (docs/scenes.md, processes)."""
+    base = layer_box("shortening", False, res)
+    name = "shortening_%s_%s" % (kind, res.name)
+    base = base.replace("name = shortening_%s\n" % res.name, "name = %s\n" % name, 1)
+    head = ("; The shortening benchmark with syn-tectonic %s (issue 27): the\n"
+            "; same sand box, walls and push as shortening_%s.ini, and the process\n"
+            "; section at the end. series.csv carries the particle ledger.\n" % (kind, res.name))
+    return head + base + PROCESSES[kind]
+
+
 # ---------------------------------------------------------------- the table
 
 def _families():
@@ -926,6 +1180,11 @@ def _families():
         s["extension_%s" % res.name] = (extension, (False, res))
         s["extension_sheet_%s" % res.name] = (extension, (True, res))
         s["rotating_backstop_%s" % res.name] = (rotating_backstop, (res,))
+    for kind in ("sedimentation", "erosion"):
+        for res in (QUICK, PAPER):
+            s["shortening_%s_%s" % (kind, res.name)] = (shortening_process, (kind, res))
+    for kind in ("regions", "walls", "gate"):
+        s["example_%s" % kind] = (example, (kind,))
     s["backstop_type2_15_heel_quick"] = (lambda: backstop(2, 15, False, QUICK, heel=True), ())
     s["backstop_type2_30_filled_quick"] = (lambda: backstop(2, 30, False, QUICK, filled=True), ())
     return OrderedDict(sorted(s.items()))

@@ -85,6 +85,8 @@ int *cfg_key_where(struct sph_config *cfg, int sec, int inst, int k) {
     return &cfg->material_where[inst][k];
   if (s->array_offset == offsetof(struct sph_config, regions))
     return &cfg->region_where[inst][k];
+  if (s->array_offset == offsetof(struct sph_config, processes))
+    return &cfg->process_where[inst][k];
   return &cfg->wall_where[inst][k];
 }
 
@@ -95,6 +97,8 @@ unsigned char *cfg_key_bad(struct load_state *st, int sec, int inst, int k) {
     return &st->bad_material[inst][k];
   if (s->array_offset == offsetof(struct sph_config, regions))
     return &st->bad_region[inst][k];
+  if (s->array_offset == offsetof(struct sph_config, processes))
+    return &st->bad_process[inst][k];
   return &st->bad_wall[inst][k];
 }
 

@@ -26,6 +26,7 @@ struct load_state {
   unsigned char bad_material[SPH_MAX_MATERIALS][SPH_CONFIG_MAX_SECTION_KEYS];
   unsigned char bad_region[SPH_MAX_REGIONS][SPH_CONFIG_MAX_SECTION_KEYS];
   unsigned char bad_wall[SPH_MAX_WALLS][SPH_CONFIG_MAX_SECTION_KEYS];
+  unsigned char bad_process[SPH_MAX_PROCESSES][SPH_CONFIG_MAX_SECTION_KEYS];
 };
 
 

@@ -16,6 +16,7 @@
 #define MAT(f) offsetof(struct sph_material_config, f)
 #define REG(f) offsetof(struct sph_region_config, f)
 #define WAL(f) offsetof(struct sph_wall_config, f)
+#define PRC(f) offsetof(struct sph_process_config, f)
 
 /* Range shorthands: GE/GT one-sided, IN closed, IN_OC (a, b], IN_CO [a, b),
  * IN_OO (a, b). */
@@ -58,6 +59,13 @@ static const struct config_enum_name region_shape_names[] = {
     {"box", sph_shape_box}, {"polygon", sph_shape_polygon}, {NULL, 0}};
 /* The wall shapes: filled in by config_register_plugin (walls/shapes.c). */
 static struct config_enum_name wall_shape_names[SPH_CONFIG_MAX_PLUGINS + 1];
+/* The process kinds: likewise (process/processes.c). */
+static struct config_enum_name process_kind_names[SPH_CONFIG_MAX_PLUGINS + 1];
+static const struct config_enum_name process_every_names[] = {
+    {"shortening", sph_every_shortening}, {"time", sph_every_time}, {NULL, 0}};
+static const struct config_enum_name process_surface_names[] = {
+    {"flat", sph_surface_flat}, {"slope", sph_surface_slope},
+    {"fill_lows", sph_surface_fill_lows}, {NULL, 0}};
 static const struct config_enum_name side_names[] = {
     {"left", sph_wall_side_left}, {"right", sph_wall_side_right}, {NULL, 0}};
 static const struct config_enum_name slip_names[] = {
@@ -139,12 +147,19 @@ static const struct config_key particles_keys[] = {
     {.name = "spacing", DOUBLE, .unit = "m", .def = NULL, IN_OC(0, 1),
      .offset = CFG(spacing),
      .doc = "initial particle spacing Delta (lattice step); the domain must be at least 4 spacings wide"},
+    {.name = "jitter", DOUBLE, .unit = "spacing", .def = "0", IN(0, 0.25),
+     .offset = CFG(jitter),
+     .doc = "moves each soil particle once, at the scene's build, off its lattice point by up "
+            "to jitter spacings (uniform over the disc; a hash of its global id and "
+            "jitter_seed, so the same on any rank count): replicas of a run. 0 = the lattice"},
+    {.name = "jitter_seed", LONG, .unit = "", .def = "1", GE(0),
+     .offset = CFG(jitter_seed), .doc = "seed of the lattice jitter: one replica per seed"},
 };
 
 static const struct config_key kernel_keys[] = {
     {.name = "type", ENUM(kernel_names), .unit = "", .def = "wendland_c2",
      .offset = CFG(kernel), .doc = "smoothing kernel"},
-    {.name = "h_over_spacing", DOUBLE, .unit = "", .def = "1.3", IN(1.0, 2.5),
+    {.name = "h_over_spacing", DOUBLE, .unit = "", .def = "1.3", IN(1.0, 4.0),
      .offset = CFG(h_over_spacing), .doc = "smoothing length h / Delta"},
 };
 
@@ -468,8 +483,48 @@ static struct config_key wall_keys[SPH_CONFIG_MAX_SECTION_KEYS] = {
      .doc = "x y of the rotation centre at rest (it moves with the wall's velocity); "
             "required with a non-zero angular_velocity; also the point wall torques are "
             "taken about (series.csv)"},
+    {.name = "stop_time", DOUBLE, .unit = "s", .def = "0", GE(0),
+     .offset = WAL(stop_time),
+     .doc = "push time after which the wall rests where it is (velocity and rotation 0; "
+            "the push time of the run, after any quasi_static speed-up); 0 = never"},
+    {.name = "stop_travel", DOUBLE, .unit = "m", .def = "0", GE(0),
+     .offset = WAL(stop_travel),
+     .doc = "the wall rests once its translation has covered this distance (its rotation "
+            "stops with it; needs a velocity); 0 = no limit; with stop_time, the earlier "
+            "ends the motion"},
 };
-enum { wall_common_keys = 10 }; /* the entries above (checked by config_register_plugin) */
+enum { wall_common_keys = 12 }; /* the entries above (checked by config_register_plugin) */
+
+/* The keys every process has (its schedule, and the surface sedimentation
+ * fills to or erosion cuts at); each kind adds its own (config_register_plugin)
+ * and its check refuses the common keys it does not read. */
+static struct config_key process_keys[SPH_CONFIG_MAX_SECTION_KEYS] = {
+    {.name = "kind", ENUM(process_kind_names), .unit = "", .def = NULL, .offset = PRC(kind),
+     .doc = "what the process does between push steps (a plug-in, src/process/process_<kind>.c, "
+            "with its own keys below): sedimentation fills the surface up to `surface` with new "
+            "soil at rest in its geostatic state; erosion removes the soil above `surface`; "
+            "remove_wall takes a wall's particles out (a gate lifted out of the sand)"},
+    {.name = "every", ENUM(process_every_names), .unit = "", .def = "shortening",
+     .offset = PRC(every),
+     .doc = "what start and interval count: the push's shortening (m) or its time (s)"},
+    {.name = "interval", DOUBLE, .unit = "m or s", .def = "0", GE(0), .offset = PRC(interval),
+     .doc = "between two actions, in shortening or time (`every`); 0 = once, at start"},
+    {.name = "start", DOUBLE, .unit = "m or s", .def = "0", GE(0), .offset = PRC(start),
+     .doc = "the first action, after the first push step at or past this shortening or time"},
+    {.name = "surface", ENUM(process_surface_names), .unit = "", .def = "flat",
+     .offset = PRC(surface),
+     .doc = "flat: y = level; slope: y = level + tan(slope) (x - point_x); fill_lows "
+            "(sedimentation): y = the highest soil point - margin, at each action"},
+    {.name = "level", DOUBLE, .unit = "m", .def = "0", .offset = PRC(level),
+     .doc = "surface = flat: its height; slope: its height at x = point_x"},
+    {.name = "slope", DOUBLE, .unit = "deg", .def = "0", IN_OO(-90, 90), .offset = PRC(slope),
+     .doc = "surface = slope: its dip, rising towards +x (> 0) or towards -x (< 0)"},
+    {.name = "point_x", DOUBLE, .unit = "m", .def = "0", .offset = PRC(point_x),
+     .doc = "surface = slope: the x at which it has height `level`"},
+    {.name = "margin", DOUBLE, .unit = "m", .def = "0", GE(0), .offset = PRC(margin),
+     .doc = "surface = fill_lows: how far below the highest soil point the fill stops"},
+};
+enum { process_common_keys = 9 }; /* the entries above (checked by config_register_plugin) */
 
 #define NKEYS(a) ((int)(sizeof(a) / sizeof((a)[0])))
 #define PLAIN(n, k, d) \
@@ -523,6 +578,16 @@ struct config_section config_sections[] = {
      .doc = "Layers of boundary particles, e.g. [wall.base]. A wall with a "
             "non-zero velocity is mobile. The keys of each shape come from its plug-in "
             "(src/walls/shape_<name>.c)."},
+    {.name = "process", .instance = 1, .max_instances = SPH_MAX_PROCESSES,
+     .array_offset = CFG(processes), .count_offset = CFG(nprocesses),
+     .stride = sizeof(struct sph_process_config),
+     .name_offset = offsetof(struct sph_process_config, name),
+     .line_offset = offsetof(struct sph_process_config, line), .keys = process_keys,
+     .nkeys = process_common_keys, /* + the kinds' keys, as they register */
+     .doc = "A timed process of the push stage that adds or removes particles between steps, "
+            "e.g. [process.sediment] (docs/scenes.md, processes). Its schedule and the particle "
+            "ids it gave are checkpointed; series.csv gets the mass ledger (docs/output.md). "
+            "The keys of each kind come from its plug-in (src/process/process_<kind>.c)."},
 };
 const int config_nsections = NKEYS(config_sections);
 
@@ -535,7 +600,8 @@ _Static_assert(NKEYS(run_keys) <= SPH_CONFIG_MAX_SECTION_KEYS &&
                    NKEYS(output_keys) <= SPH_CONFIG_MAX_SECTION_KEYS &&
                    material_common_keys <= SPH_CONFIG_MAX_SECTION_KEYS &&
                    NKEYS(region_keys) <= SPH_CONFIG_MAX_SECTION_KEYS &&
-                   wall_common_keys <= SPH_CONFIG_MAX_SECTION_KEYS,
+                   wall_common_keys <= SPH_CONFIG_MAX_SECTION_KEYS &&
+                   process_common_keys <= SPH_CONFIG_MAX_SECTION_KEYS,
                "raise SPH_CONFIG_MAX_SECTION_KEYS");
 
 /* Named materials: their values replace the defaults for that section name. */
@@ -555,41 +621,62 @@ const int config_npresets = NKEYS(config_presets);
 static const struct config_plugin *plugins[SPH_CONFIG_MAX_PLUGINS];
 static int nplugins;
 
+/* The sections that take plug-ins: the enum key choosing one, the
+ * section's mutable key table, its common keys, the enum's names, and
+ * whether a plug-in key may have a default (not where the plug-ins share
+ * one parameter block: the wall shapes' geom). */
+static const struct plugin_host {
+  const char *section, *selector;
+  struct config_key *keys;
+  int ncommon;
+  struct config_enum_name *names;
+  int defaults;
+} plugin_hosts[] = {
+    {"wall", "shape", wall_keys, wall_common_keys, wall_shape_names, 0},
+    {"process", "kind", process_keys, process_common_keys, process_kind_names, 1},
+};
+
 int config_register_plugin(const struct config_plugin *p) {
-  /* only wall shapes so far: the enum `shape` of [wall.NAME] */
-  if (strcmp(p->section, "wall") || strcmp(p->selector, "shape"))
-    sph_error("plug-in %s: only [wall] shape plug-ins are supported", p->name);
-  int id = 0;
-  for (int i = 0; i < nplugins; i++) {
-    if (plugins[i] == p) return i;
-    if (!strcmp(plugins[i]->section, p->section)) id++;
-  }
+  const struct plugin_host *host = NULL;
+  for (int h = 0; h < NKEYS(plugin_hosts); h++)
+    if (!strcmp(p->section, plugin_hosts[h].section) &&
+        !strcmp(p->selector, plugin_hosts[h].selector))
+      host = &plugin_hosts[h];
+  if (!host)
+    sph_error("plug-in %s: only [wall] shape and [process] kind plug-ins are supported", p->name);
+  int id = 0; /* the id among its section's plug-ins */
+  for (int i = 0; i < nplugins; i++)
+    if (!strcmp(plugins[i]->section, p->section)) {
+      if (plugins[i] == p) return id;
+      id++;
+    }
   struct config_section *sec = NULL;
   for (int i = 0; i < config_nsections; i++)
     if (!strcmp(config_sections[i].name, p->section)) sec = &config_sections[i];
-  if (!sec || sec->keys != wall_keys || !wall_keys[wall_common_keys - 1].name)
+  if (!sec || sec->keys != host->keys || !host->keys[host->ncommon - 1].name)
     sph_error("plug-in %s: the [%s] section is not laid out for plug-ins", p->name, p->section);
-  if (nplugins == SPH_CONFIG_MAX_PLUGINS || sec->nkeys + p->nkeys > SPH_CONFIG_MAX_SECTION_KEYS)
+  if (nplugins == SPH_CONFIG_MAX_PLUGINS || id == SPH_CONFIG_MAX_PLUGINS ||
+      sec->nkeys + p->nkeys > SPH_CONFIG_MAX_SECTION_KEYS)
     sph_error("plug-in %s: raise SPH_CONFIG_MAX_PLUGINS or SPH_CONFIG_MAX_SECTION_KEYS", p->name);
   for (int k = 0; k < p->nkeys; k++) {
     for (int j = 0; j < sec->nkeys; j++)
       if (!strcmp(sec->keys[j].name, p->keys[k].name))
         sph_error("plug-in %s: key %s is already a key of [%s]", p->name, p->keys[k].name,
                   p->section);
-    if (p->keys[k].def)
+    if (p->keys[k].def && !host->defaults)
       sph_error("plug-in %s: key %s has a default (the shapes share one parameter block)",
                 p->name, p->keys[k].name);
   }
-  for (int i = 0; wall_shape_names[i].name; i++)
-    if (!strcmp(wall_shape_names[i].name, p->name))
+  for (int i = 0; host->names[i].name; i++)
+    if (!strcmp(host->names[i].name, p->name))
       sph_error("plug-in %s: the name is taken", p->name);
-  wall_shape_names[id] = (struct config_enum_name){p->name, id};
-  wall_shape_names[id + 1] = (struct config_enum_name){NULL, 0};
+  host->names[id] = (struct config_enum_name){p->name, id};
+  host->names[id + 1] = (struct config_enum_name){NULL, 0};
   for (int k = 0; k < p->nkeys; k++) {
     struct config_key key = p->keys[k];
     key.when_key = p->selector;
     key.when_value = p->name;
-    wall_keys[sec->nkeys++] = key;
+    host->keys[sec->nkeys++] = key;
   }
   plugins[nplugins++] = p;
   return id;

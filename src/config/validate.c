@@ -60,7 +60,8 @@ void cfg_load_check_required(struct load_state *st, int sec, int inst) {
 
 /* Limits on what a scene may ask for (each message says which). */
 #define SPH_MAX_LATTICE_POINTS 5e7 /* scene lattice: ~40 bytes each while it is built */
-#define SPH_MAX_WALL_MACH 0.1      /* wall speed / softest P-wave speed */
+#define SPH_MAX_WALL_MACH 0.1      /* a wall face's normal speed / softest P-wave speed */
+#define SPH_MAX_WALL_STEP 0.25     /* a wall's travel in one step / the spacing */
 #define SPH_MAX_OUTPUTS 1e5        /* snapshots or checkpoints over a run */
 
 /* 1 if two non-adjacent edges of the closed polygon cross (*edge: the
@@ -179,6 +180,22 @@ double cfg_wall_speed_max(const struct sph_config *cfg) {
   for (int w = 0; w < cfg->nwalls; w++)
     v = fmax(v, hypot(cfg->walls[w].velocity[0], cfg->walls[w].velocity[1]));
   return v;
+}
+
+double config_wall_stop_time(const struct sph_wall_config *w) {
+  double t = w->stop_time > 0 ? w->stop_time : INFINITY;
+  const double V = hypot(w->velocity[0], w->velocity[1]), T = w->ramp_time, L = w->stop_travel;
+  if (L > 0 && V > 0) /* invert the ramp: V t^2 / 2T while ramping, then V (t - T/2) */
+    t = fmin(t, L <= 0.5 * V * T ? sqrt(2.0 * L * T / V) : L / V + 0.5 * T);
+  return t;
+}
+
+/* How far wall w has translated at push time t (the ramp, held after its stop). */
+static double wall_travel_at(const struct sph_wall_config *w, double t) {
+  const double V = hypot(w->velocity[0], w->velocity[1]), T = w->ramp_time;
+  t = fmin(t, config_wall_stop_time(w));
+  if (!(t > 0)) return 0.0;
+  return T > 0 && t < T ? 0.5 * V * t * t / T : V * (t - 0.5 * T);
 }
 
 void cfg_load_check_consistency(struct load_state *st) {
@@ -325,16 +342,38 @@ void cfg_load_check_consistency(struct load_state *st) {
       cfg_load_key_error(st, swal, i, "angular_velocity",
                          "%g rad/s needs the centre of the rotation: pivot = x y",
                          wl->angular_velocity);
+    if (wl->stop_travel > 0 && !wl->mobile && key_fine(st, swal, i, "velocity"))
+      cfg_load_key_error(st, swal, i, "stop_travel",
+                         "%g m of travel needs a velocity (the wall does not translate; "
+                         "stop a rotation with stop_time)", wl->stop_travel);
     /* the shape's own checks (walls/shape_<name>.c) */
     const struct config_plugin *sh = key_given(st, swal, i, "shape")
                                          ? config_plugin_of("wall", wl->shape) : NULL;
     struct config_check ck = {st, &b, swal, i};
     if (sh && sh->check) sh->check(&ck, wl);
   }
+  /* each process kind's own checks (process/process_<kind>.c) */
+  const int sprc = cfg_section_index("process");
+  for (int i = 0; i < cfg->nprocesses; i++) {
+    const struct config_plugin *k = key_given(st, sprc, i, "kind")
+                                        ? config_plugin_of("process", cfg->processes[i].kind)
+                                        : NULL;
+    struct config_check ck = {st, &b, sprc, i};
+    if (k && k->check) k->check(&ck, &cfg->processes[i]);
+  }
 
-  /* A quasi-static push: walls far slower than sound in the softest
-   * material (the step follows the soil's P-wave speed, not the walls'). */
-  double cp_min = INFINITY;
+  /* What a fast wall breaks: a face driven into (or pulled off) the soil
+   * near the sound speed sends a shock the step does not resolve, so the
+   * speed of each face along its own normal must stay well below the
+   * softest P-wave speed (a gate lifted along its own face moves away from
+   * nothing: its tangential speed does not count); and any wall must not
+   * jump past the soil between two steps, so its travel in the longest
+   * step the run can take stays a fraction of the spacing. That step is
+   * bounded here by the CFL step of the stiffest material, cfl h / c_p,max
+   * (time/timestep.c: dt = cfl h / (c_p,max + |v|max) is never longer), or
+   * by [time] dt when it is fixed. A rotation adds |omega| r of its
+   * farthest point to both speeds (its motion there may be normal). */
+  double cp_min = INFINITY, cp_max = 0.0;
   for (int i = 0; i < cfg->nmaterials; i++) {
     const struct sph_material_config *m = &cfg->materials[i];
     if (!key_fine(st, smat, i, "model") || !key_fine(st, smat, i, "young") ||
@@ -349,30 +388,61 @@ void cfg_load_check_consistency(struct load_state *st) {
     mod->init(&par, &in);
     mod->moduli(&par, &K, &G);
     const double M = K + 4.0 * G / 3.0;
-    if (m->density > 0 && M > 0 && sqrt(M / m->density) < cp_min) cp_min = sqrt(M / m->density);
+    if (m->density > 0 && M > 0) {
+      cp_min = fmin(cp_min, sqrt(M / m->density));
+      cp_max = fmax(cp_max, sqrt(M / m->density));
+    }
   }
+  const int stim = cfg_section_index("time");
+  const double dt_max = cfg->dt_fixed > 0 ? cfg->dt_fixed
+                                          : cfg->cfl * cfg->h_over_spacing * cfg->spacing / cp_max;
+  const int dt_fine = key_fine(st, stim, 0, "dt") && key_fine(st, stim, 0, "cfl") &&
+                      key_fine(st, spar, 0, "spacing") && isfinite(dt_max) && dt_max > 0;
   for (int i = 0; i < cfg->nwalls; i++) {
     const struct sph_wall_config *wl = &cfg->walls[i];
+    if (!key_fine(st, swal, i, "velocity") || !key_fine(st, swal, i, "angular_velocity"))
+      continue;
+    const struct config_plugin *shp =
+        key_given(st, swal, i, "shape") ? config_plugin_of("wall", wl->shape) : NULL;
     double speed = hypot(wl->velocity[0], wl->velocity[1]);
-    const struct config_plugin *shp = config_plugin_of("wall", wl->shape);
-    if (wl->angular_velocity != 0.0 && shp && shp->bounds && key_given(st, swal, i, "shape")) {
+    double normal = shp && shp->normal_speed ? shp->normal_speed(wl, wl->velocity) : speed;
+    const int turns = wl->angular_velocity != 0.0;
+    if (turns && shp && shp->bounds) {
       double lo[2], hi[2]; /* the fastest point: the farthest corner of the extent */
       shp->bounds(wl, lo, hi);
       const double rx = fmax(fabs(lo[0] - wl->pivot[0]), fabs(hi[0] - wl->pivot[0]));
       const double ry = fmax(fabs(lo[1] - wl->pivot[1]), fabs(hi[1] - wl->pivot[1]));
-      speed += fabs(wl->angular_velocity) * hypot(rx, ry);
+      const double turn = fabs(wl->angular_velocity) * hypot(rx, ry);
+      speed += turn;
+      normal += turn;
     }
-    const char *key = wl->angular_velocity != 0.0 ? "angular_velocity" : "velocity";
-    if (key_fine(st, swal, i, "velocity") && key_fine(st, swal, i, "angular_velocity") &&
-        isfinite(cp_min) && !(speed <= SPH_MAX_WALL_MACH * cp_min))
+    const char *key = turns ? "angular_velocity" : "velocity";
+    const char *how = turns ? " (its faces' normal speed plus |angular_velocity| times the "
+                              "farthest point's distance from the pivot)" : "";
+    if (isfinite(cp_min) && !(normal <= SPH_MAX_WALL_MACH * cp_min))
       cfg_load_key_error(st, swal, i, key,
-                         "speed %g m/s%s is not well below the P-wave speed of the softest "
-                         "material (c_p = %.3g m/s): a wall may move at most %g c_p = %.3g m/s",
-                         speed, wl->angular_velocity != 0.0 ?
-                             " (|velocity| + |angular_velocity| times the farthest point's "
-                             "distance from the pivot)" : "",
-                         cp_min, SPH_MAX_WALL_MACH, SPH_MAX_WALL_MACH * cp_min);
+                         "normal speed %g m/s%s is not well below the P-wave speed of the "
+                         "softest material (c_p = %.3g m/s): a wall's face may move along "
+                         "its normal at most %g c_p = %.3g m/s",
+                         normal, how, cp_min, SPH_MAX_WALL_MACH, SPH_MAX_WALL_MACH * cp_min);
+    else if (dt_fine && !(speed * dt_max <= SPH_MAX_WALL_STEP * cfg->spacing))
+      cfg_load_key_error(st, swal, i, key,
+                         "speed %g m/s moves the wall %.3g m in one step (dt up to %.3g s: %s), "
+                         "more than %g spacing (%g m): at most %.3g m/s",
+                         speed, speed * dt_max, dt_max,
+                         cfg->dt_fixed > 0 ? "[time] dt" : "cfl h / c_p of the stiffest material",
+                         SPH_MAX_WALL_STEP, cfg->spacing,
+                         SPH_MAX_WALL_STEP * cfg->spacing / dt_max);
   }
+  /* A shortening the walls stop short of never ends the run. */
+  double reach = 0.0;
+  for (int i = 0; i < cfg->nwalls; i++)
+    if (cfg->walls[i].mobile) reach = fmax(reach, wall_travel_at(&cfg->walls[i], INFINITY));
+  if (cfg->shortening > 0 && nmobile > 0 && key_fine(st, srun, 0, "shortening") &&
+      !(reach >= cfg->shortening))
+    cfg_load_key_error(st, srun, 0, "shortening",
+                       "is %g m but every mobile wall stops before (stop_time / stop_travel: "
+                       "the farthest travels %g m)", cfg->shortening, reach);
   /* Where the walls are at the end of the push, when the end is a
    * shortening: no wall may be driven out of the domain. */
   const double vmob = cfg_wall_speed_max(cfg);
@@ -380,9 +450,10 @@ void cfg_load_check_consistency(struct load_state *st) {
     const struct sph_wall_config *wl = &cfg->walls[i];
     if (!wl->mobile || !key_fine(st, swal, i, "velocity") || !key_fine(st, swal, i, "ramp_time"))
       continue;
-    const double t_end = cfg->shortening / vmob + 0.5 * wl->ramp_time;
-    const double ux = wl->velocity[0] * (t_end - 0.5 * wl->ramp_time);
-    const double uy = wl->velocity[1] * (t_end - 0.5 * wl->ramp_time);
+    /* moved until the shortening, or until its stop */
+    const double u = fmin(cfg->shortening / vmob,
+                          wall_travel_at(wl, INFINITY) / hypot(wl->velocity[0], wl->velocity[1]));
+    const double ux = wl->velocity[0] * u, uy = wl->velocity[1] * u;
     const struct config_plugin *sh = config_plugin_of("wall", wl->shape);
     double lo[2], hi[2];
     if (!sh || !sh->bounds || !key_given(st, swal, i, "shape")) continue;

@@ -138,7 +138,10 @@ void config_write_reference(FILE *out) {
     for (int k = 0; k < sec->nkeys; k++) {
       const struct config_key *key = &sec->keys[k];
       char def[128];
-      if (key->when_key)
+      if (key->when_key && key->def) /* optional then, refused otherwise */
+        snprintf(def, sizeof def, "`%s` (only if %s = %s)", key->def_doc ? key->def_doc : key->def,
+                 key->when_key, key->when_value);
+      else if (key->when_key)
         snprintf(def, sizeof def, "required if %s = %s", key->when_key,
                  key->when_value);
       else if (!key->def)
@@ -235,7 +238,10 @@ int config_diff(const struct sph_config *a, const struct sph_config *b, char *re
       diffs += section_diff(a, i, b,
                             instance_of(b, sec, (const char *)cfg_section_cbase(a, sec, i) + no),
                             sec, report, n, &used);
-    for (int i = 0; i < cfg_instance_count(b, sec); i++)
+    /* a [process] added for the restart is checked against the state
+     * (io/checkpoint.c: it must not have missed an action) */
+    const int added_ok = !strcmp(config_sections[sec].name, "process");
+    for (int i = 0; i < cfg_instance_count(b, sec) && !added_ok; i++)
       if (instance_of(a, sec, (const char *)cfg_section_cbase(b, sec, i) + no) < 0)
         diffs += section_diff(a, -1, b, i, sec, report, n, &used);
   }

@@ -37,7 +37,8 @@
   X(REBUILDS, rebuilds) X(REBALANCES, rebalances) X(MIGRATED, migrated)                       \
   X(NEXT_SH, next_snap_shortening) X(NEXT_T, next_snap_time) X(NSNAP, snapshots_written)      \
   X(NEXT_CKPT_T, next_ckpt_time) X(NRANKS, nranks) X(SERIES_ROWS, series_rows)                \
-  X(SETTLING, settling)
+  X(SETTLING, settling) X(NEXT_GID, next_gid) X(N_INITIAL, n_initial) X(N_ADDED, n_added)     \
+  X(N_REMOVED, n_removed) X(M_INITIAL, m_initial) X(M_ADDED, m_added) X(M_REMOVED, m_removed)
 enum {
 #define STATE_ENUM(id, name) C_##id,
   CKPT_STATE(STATE_ENUM)
@@ -80,6 +81,14 @@ static void state_pack(const struct sph_sim *s, double *v) {
   v[C_NRANKS] = s->nranks;
   v[C_SERIES_ROWS] = (double)s->cadence.series_rows;
   v[C_SETTLING] = s->settling;
+  /* the particle ledger (process/) */
+  v[C_NEXT_GID] = (double)s->ledger.next_gid;
+  v[C_N_INITIAL] = (double)s->ledger.n_initial;
+  v[C_N_ADDED] = (double)s->ledger.n_added;
+  v[C_N_REMOVED] = (double)s->ledger.n_removed;
+  v[C_M_INITIAL] = s->ledger.m_initial;
+  v[C_M_ADDED] = s->ledger.m_added;
+  v[C_M_REMOVED] = s->ledger.m_removed;
 }
 
 static void state_unpack(struct sph_sim *s, const double *v) {
@@ -101,6 +110,80 @@ static void state_unpack(struct sph_sim *s, const double *v) {
   s->cadence.last_ckpt_step = s->total_steps;
   s->cadence.series_rows = (long)v[C_SERIES_ROWS]; /* -1: a checkpoint from before it was kept */
   s->settling = v[C_SETTLING] > 0;         /* -1 (older files): not in a settle */
+  if (v[C_N_INITIAL] >= 0) { /* older files: the scene's ledger (scene_setup) holds */
+    s->ledger.next_gid = (int64_t)v[C_NEXT_GID];
+    s->ledger.n_initial = (int64_t)v[C_N_INITIAL];
+    s->ledger.n_added = (int64_t)v[C_N_ADDED];
+    s->ledger.n_removed = (int64_t)v[C_N_REMOVED];
+    s->ledger.m_initial = v[C_M_INITIAL];
+    s->ledger.m_added = v[C_M_ADDED];
+    s->ledger.m_removed = v[C_M_REMOVED];
+  }
+}
+
+/* The processes' schedules, one line each: "name next_due actions added
+ * removed" (%.17g: the doubles come back exact). */
+static char *processes_pack(const struct sph_sim *s) {
+  const size_t cap = (size_t)SPH_MAX_PROCESSES * (SPH_NAME_MAX + 100) + 1;
+  char *t = sph_malloc(cap);
+  size_t used = 0;
+  t[0] = 0;
+  for (int k = 0; k < s->cfg.nprocesses; k++) {
+    const struct sph_process_state *st = &s->ledger.proc[k];
+    used += (size_t)snprintf(t + used, cap - used, "%s %.17g %ld %ld %ld\n",
+                             s->cfg.processes[k].name, st->next_due, st->actions, st->added,
+                             st->removed);
+  }
+  return t;
+}
+
+/* The schedules back by name. A process of the config that the checkpoint
+ * does not have was added for the restart: allowed when it first acts at
+ * or after the checkpoint (it has not missed an action the config says it
+ * did), and when the checkpoint's run had a process (series.csv has the
+ * ledger columns); it then starts from its `start`. Returns 0, or 1 with
+ * the reason on stderr (rank 0). config_diff refuses a process removed or
+ * changed (its actions are in the state). */
+static int processes_unpack(struct sph_sim *s, const char *text) {
+  int status = 0;
+  if (!*text && s->cfg.nprocesses > 0) { /* physics would allow it; the output cannot */
+    if (s->rank == 0)
+      fprintf(stderr, "sandsph: --restart: the checkpoint's run has no [process] section, so "
+                      "its series.csv has no particle-ledger columns to continue; add a process "
+                      "on restart only to a run that had one from the start (one that starts "
+                      "late will do)\n");
+    return 1;
+  }
+  for (int k = 0; k < s->cfg.nprocesses; k++) {
+    const struct sph_process_config *pc = &s->cfg.processes[k];
+    struct sph_process_state *st = &s->ledger.proc[k];
+    const char *line = text;
+    int found = 0;
+    while (line && *line && !found) {
+      char name[SPH_NAME_MAX];
+      double due;
+      long actions, added, removed;
+      if (sscanf(line, "%63s %lf %ld %ld %ld", name, &due, &actions, &added, &removed) == 5 &&
+          !strcmp(name, pc->name)) {
+        *st = (struct sph_process_state){due, actions, added, removed};
+        found = 1;
+      }
+      line = strchr(line, '\n');
+      if (line) line++;
+    }
+    if (found) continue;
+    const double pos = pc->every == sph_every_time ? s->time : s->shortening;
+    *st = (struct sph_process_state){.next_due = pc->start};
+    if (s->stage == sph_stage_push && pc->start < pos - 1e-12) {
+      if (s->rank == 0)
+        fprintf(stderr, "sandsph: --restart: [process.%s] is not in the checkpoint and starts "
+                        "at %s %g, before the checkpoint's %g: it would have acted already. "
+                        "A process added on restart must have start >= %g\n", pc->name,
+                pc->every == sph_every_time ? "time" : "shortening", pc->start, pos, pos);
+      status = 1;
+    }
+  }
+  return status;
 }
 
 
@@ -222,6 +305,11 @@ int checkpoint_write(struct sph_sim *s, const char *run_dir, const char *config_
     const unsigned long long sum = state_checksum(st, C_COUNT);
     ok = ok && !h5_attr_scalar_write(file, "state_checksum", H5T_STD_U64LE, H5T_NATIVE_ULLONG, &sum);
     ok = ok && !h5_attr_string_write(file, "state_names", state_names);
+    if (s->cfg.nprocesses > 0) {
+      char *pt = processes_pack(s);
+      ok = ok && !h5_attr_string_write(file, "processes", pt);
+      free(pt);
+    }
     ok = ok && !h5_attr_string_write(file, "format", CKPT_FORMAT);
     ok = ok && !h5_attr_string_write(file, "version", SANDSPH_GIT_VERSION);
     ok = ok && !h5_attr_string_write(file, "config", config_text ? config_text : "");
@@ -312,7 +400,7 @@ int checkpoint_candidates(const char *dir_or_file, char ***paths) {
  * 0 .. total-1 (a repeated id would become two particles with one
  * identity: the sort by (cell, gid) and every bit-identity claim rest on
  * ids being unique). 0, or 2 (damaged) with the reason on stderr. */
-static int check_columns(hid_t file, const char *path, long long total) {
+static int check_columns(hid_t file, const char *path, long long total, long long gid_end) {
   const char *const *names = particles_double_field_names();
   const char *ids[] = {
 #define ID_NAME(f, t) #f,
@@ -339,16 +427,16 @@ static int check_columns(hid_t file, const char *path, long long total) {
     }
   }
   int64_t *gid = sph_malloc(((size_t)total + 1) * sizeof *gid);
-  unsigned char *seen = sph_calloc((size_t)total + 1, 1);
+  unsigned char *seen = sph_calloc((size_t)gid_end + 1, 1);
   int status = h5_column_read(file, "gid", H5T_NATIVE_INT64, gid, 0, (hsize_t)total, H5P_DEFAULT)
                    ? 2 : 0;
   if (status)
     fprintf(stderr, "sandsph: --restart: %s: dataset gid is damaged (failed its Fletcher32 "
                     "checksum or cannot be read)\n", path);
   for (long long i = 0; !status && i < total; i++) {
-    if (gid[i] < 0 || gid[i] >= total) {
+    if (gid[i] < 0 || gid[i] >= gid_end) {
       fprintf(stderr, "sandsph: --restart: %s: particle %lld has id %lld, outside 0..%lld\n", path,
-              i, (long long)gid[i], total - 1);
+              i, (long long)gid[i], gid_end - 1);
       status = 2;
     } else if (seen[gid[i]]++) {
       fprintf(stderr, "sandsph: --restart: %s: id %lld is held by two particles\n", path,
@@ -372,7 +460,8 @@ int checkpoint_read(struct sph_sim *s, const char *path) {
   char *saved_cfg = NULL;
   double st[C_COUNT];
   for (int q = 0; q < C_COUNT; q++) st[q] = -1.0; /* older files hold fewer entries */
-  long long total = 0;
+  long long total = 0, gid_end = 0;
+  char *proc_text = NULL;
   if (s->rank == 0) {
     hid_t file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
     char *fmt = file >= 0 ? h5_attr_string_read(file, "format") : NULL;
@@ -435,7 +524,15 @@ int checkpoint_read(struct sph_sim *s, const char *path) {
       total = (long long)dims;
       if (sp >= 0) H5Sclose(sp);
       if (d >= 0) H5Dclose(d);
-      if (!status) status = check_columns(file, path, total);
+      /* ids are below the ledger's next id (0 .. total - 1 without processes) */
+      gid_end = st[C_NEXT_GID] >= 0 ? (long long)st[C_NEXT_GID] : total;
+      if (!status && gid_end < total) {
+        fprintf(stderr, "sandsph: --restart: %s: %lld particles but ids end at %lld\n", path,
+                total, gid_end);
+        status = 2;
+      }
+      if (!status) status = check_columns(file, path, total, gid_end);
+      if (!status && H5Aexists(file, "processes") > 0) proc_text = h5_attr_string_read(file, "processes");
     }
     free(fmt);
     free(ver);
@@ -450,6 +547,11 @@ int checkpoint_read(struct sph_sim *s, const char *path) {
   }
   MPI_Bcast(st, C_COUNT, MPI_DOUBLE, 0, s->comm);
   MPI_Bcast(&total, 1, MPI_LONG_LONG, 0, s->comm);
+  MPI_Bcast(&gid_end, 1, MPI_LONG_LONG, 0, s->comm);
+  int proc_len = proc_text ? (int)strlen(proc_text) + 1 : 0;
+  MPI_Bcast(&proc_len, 1, MPI_INT, 0, s->comm);
+  if (s->rank != 0) proc_text = proc_len ? sph_malloc((size_t)proc_len) : NULL;
+  if (proc_len) MPI_Bcast(proc_text, proc_len, MPI_CHAR, 0, s->comm);
 
   /* each rank reads a contiguous share, then the rebuild migrates */
   long long lo = total * s->rank / s->nranks, hi = total * (s->rank + 1) / s->nranks;
@@ -477,7 +579,7 @@ int checkpoint_read(struct sph_sim *s, const char *path) {
   /* what a checksum cannot see: identities that no run could have made */
   long bad_ids = 0;
   for (size_t i = 0; ok && i < p->n; i++)
-    bad_ids += p->kind[i] > sph_kind_wall || p->gid[i] < 0 || p->gid[i] >= total ||
+    bad_ids += p->kind[i] > sph_kind_wall || p->gid[i] < 0 || p->gid[i] >= gid_end ||
                (p->kind[i] == sph_kind_soil ? p->material[i] < 0 || p->material[i] >= s->nmat
                                             : p->wall[i] < 0 || p->wall[i] >= s->nwalls);
   int all_ok = h5_agree(ok, s->comm);
@@ -498,6 +600,12 @@ int checkpoint_read(struct sph_sim *s, const char *path) {
   for (size_t i = 0; i < p->n; i++) p->owned[i] = 1;
   p->n_owned = p->n;
   state_unpack(s, st);
+  const int proc_status = processes_unpack(s, proc_text ? proc_text : "");
+  free(proc_text);
+  if (proc_status) {
+    p->n = p->n_owned = 0;
+    return 1;
+  }
   s->resumed = 1;
   /* a fresh split from the reference positions (any rank count) */
   int ncx = s->grid.ncx;

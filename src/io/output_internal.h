@@ -23,6 +23,7 @@ struct sph_output {
   size_t idx_cap;
   void *buf;          /* packed values of one dataset */
   int compress;       /* gzip level, 0 = none */
+  int vertex;         /* [process] sections: ids may have gaps, write "vertex" */
   char *provenance;   /* command line, host, start time, ranks x threads */
   size_t buf_bytes;
   long series_rows;   /* rows of series.csv (every rank counts) */

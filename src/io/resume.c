@@ -83,6 +83,7 @@ int output_resume(struct sph_output *o, const char *from_dir, int nsnap, long st
                           : attr_read(f, "step", H5T_NATIVE_LLONG, &step)      ? "step"
                           : attr_read(f, "n_particles", H5T_NATIVE_LLONG, &n)  ? "n_particles"
                                                                               : NULL;
+        e.vertex = !bad && H5Lexists(f, "vertex", H5P_DEFAULT) > 0;
         H5Fclose(f);
         if (bad) {
           sph_report_error("restart: snapshot %s: attribute %s is missing or damaged",

@@ -122,6 +122,7 @@ struct sph_output *output_open_mode(const char *dir, const struct sph_config *cf
   o->config = text;
   o->series = series;
   o->compress = cfg ? cfg->compress : 0;
+  o->vertex = cfg && cfg->nprocesses > 0;
   return o;
 }
 

@@ -17,6 +17,10 @@ int output_series_header(FILE *f, const struct sph_config *cfg) {
     const char *n = cfg->walls[w].name;
     if (fprintf(f, ",F_x.%s,F_y.%s,M.%s", n, n, n) < 0) return -1;
   }
+  /* the particle ledger of the processes (docs/output.md) */
+  if (cfg && cfg->nprocesses > 0 &&
+      fprintf(f, ",n_initial,n_added,n_removed,mass_initial,mass_added,mass_removed") < 0)
+    return -1;
   return fprintf(f, "\n");
 }
 
@@ -34,6 +38,9 @@ void output_series(struct sph_output *o, const struct sph_diagnostics *d) {
   for (int w = 0; r >= 0 && w < d->nwalls; w++) /* the soil's force on each wall */
     r = fprintf(f, ",%.10g,%.10g,%.10g", d->wall_force[w][0], d->wall_force[w][1],
                 d->wall_force[w][2]);
+  if (r >= 0 && d->ledger)
+    r = fprintf(f, ",%ld,%ld,%ld,%.10g,%.10g,%.10g", d->n_initial, d->n_added, d->n_removed,
+                d->mass_initial, d->mass_added, d->mass_removed);
   if (r >= 0) r = fprintf(f, "\n");
   if (r < 0 || fflush(f) != 0)
     sph_error("cannot write %s/series.csv: %s", output_dir(o), strerror(errno));

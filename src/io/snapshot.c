@@ -285,6 +285,29 @@ void output_snapshot(struct sph_output *o, const struct sph_particles *p,
     HCHK(H5Dclose(dset), fn);
     HCHK(H5Sclose(fspace), fn);
   }
+  if (o->vertex) { /* the XDMF connectivity 0..n-1 (xdmf.c) where ids have gaps */
+    int64_t *v = o->buf;
+    for (size_t j = 0; j < nloc; j++) v[j] = (int64_t)(off + (long long)j);
+    hsize_t dim = (hsize_t)ntot;
+    hid_t fspace = hchk(H5Screate_simple(1, &dim, NULL), "vertex", fn);
+    hid_t dset = hchk(H5Dcreate2(file, "vertex", H5T_STD_I64LE, fspace, H5P_DEFAULT, dcpl,
+                                 H5P_DEFAULT), "vertex", fn);
+    attr_string(dset, "unit", "1", fn);
+    hsize_t mdim = nloc ? (hsize_t)nloc : 1;
+    hid_t mspace = hchk(H5Screate_simple(1, &mdim, NULL), "vertex", fn);
+    if (nloc > 0) {
+      hsize_t start = (hsize_t)off, count = (hsize_t)nloc;
+      hchk(H5Sselect_hyperslab(fspace, H5S_SELECT_SET, &start, NULL, &count, NULL), "vertex", fn);
+    } else {
+      hchk(H5Sselect_none(fspace), "vertex", fn);
+      hchk(H5Sselect_none(mspace), "vertex", fn);
+    }
+    if (ntot > 0) hchk(H5Dwrite(dset, H5T_NATIVE_INT64, mspace, fspace, dxpl, v), "vertex", fn);
+    HCHK(H5Sclose(mspace), fn);
+    HCHK(H5Dclose(dset), fn);
+    HCHK(H5Sclose(fspace), fn);
+    e.vertex = 1;
+  }
   HCHK(H5Pclose(dcpl), fn);
   HCHK(H5Pclose(dxpl), fn);
 

@@ -41,13 +41,15 @@ static void write_grid(FILE *f, const struct sph_output_entry *e) {
   fprintf(f, "        <Time Value=\"%.17g\"/>\n", e->time);
   /* one vertex cell per particle: ParaView's Xdmf3 readers make cells only
    * from an explicit connectivity; gid is a permutation of 0..n-1 (every
-   * particle is in the snapshot), so it serves without another dataset */
+   * particle is in the snapshot), so it serves without another dataset,
+   * but where processes added or removed particles (ids with gaps) the
+   * file has its own "vertex" = 0..n-1 */
   fprintf(f,
           "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%lld\""
           " NodesPerElement=\"1\">\n",
           e->n);
   fprintf(f, "          <DataItem Dimensions=\"%lld\" NumberType=\"Int\" Precision=\"8\""
-             " Format=\"HDF\">%s:/gid</DataItem>\n", e->n, e->file);
+             " Format=\"HDF\">%s:/%s</DataItem>\n", e->n, e->file, e->vertex ? "vertex" : "gid");
   fprintf(f, "        </Topology>\n");
   const struct sph_output_field *pos = NULL;
   for (int k = 0; k < sph_output_nfields; k++)

@@ -110,6 +110,13 @@ void diagnostics_compute(struct sph_sim *s, struct sph_diagnostics *d) {
                        : 0.0;
   d->n_wall = (long)tot[Q_NWALL];
   d->nwalls = s->nwalls; /* the forces: wall_forces_compute, at series cadence */
+  d->ledger = s->cfg.nprocesses > 0;
+  d->n_initial = (long)s->ledger.n_initial;
+  d->n_added = (long)s->ledger.n_added;
+  d->n_removed = (long)s->ledger.n_removed;
+  d->mass_initial = s->ledger.m_initial;
+  d->mass_added = s->ledger.m_added;
+  d->mass_removed = s->ledger.m_removed;
   for (int w = 0; w < s->nwalls; w++) d->wall_force[w][0] = d->wall_force[w][1] =
                                           d->wall_force[w][2] = NAN;
 }

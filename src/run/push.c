@@ -14,6 +14,8 @@
 #include "sandsph/parallel/diagnostics.h"
 #include "sandsph/parallel/step.h"
 #include "sandsph/parallel/wall_forces.h"
+#include "sandsph/process/process.h"
+#include "sandsph/walls/walls.h"
 
 /* The push stage's own state (its hooks' context). */
 struct push {
@@ -94,11 +96,14 @@ static double push_stage_fraction(const struct sph_sim *s, void *ctx) {
   return push_fraction(s, ((struct push *)ctx)->max_steps);
 }
 
-/* After each push step: the series row and the snapshot when due. */
+/* After each push step: the processes that fell due (they add or remove
+ * particles, so before the row, the snapshot and the checkpoint of the
+ * step), then the series row and the snapshot when due. */
 static void push_after_step(struct sph_sim *s, struct sph_output *out, void *ctx) {
   const struct sph_config *c = &s->cfg;
   struct push *ps = ctx;
   ps->wrote_last = 0;
+  if (c->nprocesses) processes_after_step(s);
   int snap = s->cadence.snap_wall_due;
   if (s->shortening >= s->cadence.next_snap_shortening - 1e-12) {
     snap = 1;
@@ -132,6 +137,7 @@ long simulation_run(struct sph_sim *s, struct sph_output *out, long max_steps) {
   s->cadence.wall_start = s->cadence.wall_last_ckpt = s->cadence.wall_last_snap = MPI_Wtime();
   s->ctl.stop_requested = 0;
   const int resumed_in_push = s->resumed && s->stage == sph_stage_push;
+  if (s->resumed) processes_resume(s); /* a removed wall stays removed */
   if (s->stage == sph_stage_geostatic) {
     geostatic_start(s, out); /* by [geostatic] method; a resumed stage continues */
     if (s->ctl.stop_requested) return -1;
@@ -140,6 +146,8 @@ long simulation_run(struct sph_sim *s, struct sph_output *out, long max_steps) {
     push_start(s, out);
   }
   sim_set_gravity(s, s->time); /* a restart continues a tilt ramp */
+  /* and the walls' displacement (the box contact of its first step reads it) */
+  if (resumed_in_push) walls_update(s, s->time, NULL);
   s->timers.halo = s->timers.compute = s->timers.rebuild = s->timers.output = 0.0; /* push stage only */
   s->timers.reduction = 0.0;
   step_reset_timers(s);

@@ -11,6 +11,7 @@
 #include "sandsph/core/error.h"
 #include "sandsph/core/polygon.h"
 #include "sandsph/parallel/decomposition.h"
+#include "sandsph/scene/jitter.h"
 #include "sandsph/walls/shapes.h"
 
 static int region_contains(const struct sph_region_config *r, double x, double y) {
@@ -156,6 +157,16 @@ void scene_build(struct sph_sim *s, int *nerrors) {
     free(cand);
     return;
   }
+  /* replicas: soil off its lattice point by a hash of its global id (= i),
+   * before the decomposition so every rank moves the same particles alike */
+  if (c->jitter > 0.0)
+    for (size_t i = 0; i < n; i++)
+      if (cand[i].kind == sph_kind_soil) {
+        double ox, oy;
+        lattice_jitter((int64_t)i, (uint64_t)c->jitter_seed, c->jitter * dx, &ox, &oy);
+        cand[i].x += ox;
+        cand[i].y += oy;
+      }
 
   /* decomposition from the particle count per column */
   int ncx = s->grid.ncx;

@@ -9,6 +9,7 @@
 #include "sandsph/core/error.h"
 #include "sandsph/parallel/halo.h"
 #include "sandsph/parallel/step.h"
+#include "sandsph/process/process.h"
 #include "sandsph/scene/scene.h"
 #include "sandsph/time/integrator.h"
 #include "sandsph/walls/shapes.h"
@@ -17,6 +18,7 @@
 void sandsph_register_plugins(void) {
   config_register_models();
   walls_register_shapes();
+  processes_register();
 }
 
 int scene_setup(struct sph_sim *s, const struct sph_config *cfg, MPI_Comm comm, int quiet) {
@@ -70,6 +72,7 @@ int scene_setup(struct sph_sim *s, const struct sph_config *cfg, MPI_Comm comm, 
   step_init(s);
   s->stage = cfg->geostatic_enabled ? sph_stage_geostatic : sph_stage_push;
   walls_set_motion(s, 0.0, &s->shortening);
+  processes_setup(s); /* the ledger; a restart replaces it with the checkpoint's */
   return 0;
 }
 

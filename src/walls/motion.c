@@ -1,6 +1,7 @@
 /* Wall motion: a prescribed velocity and angular velocity (about a pivot)
  * reached by a linear ramp, analytic in push time, so wall positions never
- * drift and agree on every rank. */
+ * drift and agree on every rank; after its stop time (stop_time or
+ * stop_travel) a wall rests where the motion put it then. */
 #include <math.h>
 
 #include "sandsph/walls/walls.h"
@@ -21,9 +22,22 @@ static void ramp(double V, double T, double t, double *d, double *v, double *acc
   }
 }
 
+/* The ramp, held at rest from the stop time on (a wall that never stops
+ * has t_stop = INFINITY: the ramp alone, its bits unchanged). */
+static void ramp_stopped(double V, double T, double t_stop, double t, double *d, double *v,
+                         double *acc) {
+  if (t < t_stop) {
+    ramp(V, T, t, d, v, acc);
+    return;
+  }
+  ramp(V, T, t_stop, d, v, acc);
+  *v = *acc = 0.0;
+}
+
 /* Displacement and velocity of a wall at push time t. */
 void walls_motion(const struct sph_wall *w, double t, double d[2], double v[2], double acc[2]) {
-  for (int k = 0; k < 2; k++) ramp(w->velocity[k], w->ramp_time, t, &d[k], &v[k], &acc[k]);
+  for (int k = 0; k < 2; k++)
+    ramp_stopped(w->velocity[k], w->ramp_time, w->t_stop, t, &d[k], &v[k], &acc[k]);
 }
 
 void walls_pose(const struct sph_wall *w, double t, struct sph_wall_pose *o) {
@@ -32,7 +46,7 @@ void walls_pose(const struct sph_wall *w, double t, struct sph_wall_pose *o) {
   o->rotates = w->omega != 0.0;
   o->pivot[0] = w->pivot[0];
   o->pivot[1] = w->pivot[1];
-  ramp(w->omega, w->ramp_time, t, &o->theta, &o->omega, &o->alpha);
+  ramp_stopped(w->omega, w->ramp_time, w->t_stop, t, &o->theta, &o->omega, &o->alpha);
   o->c = cos(o->theta);
   o->sn = sin(o->theta);
 }

@@ -68,6 +68,7 @@ void walls_init(struct sph_sim *s) {
     rw->omega = wc->angular_velocity;
     rw->pivot[0] = wc->pivot[0];
     rw->pivot[1] = wc->pivot[1];
+    rw->t_stop = config_wall_stop_time(wc);
     wall_shape_of(wc->shape)->setup(c, wc, rw);
   }
   /* the impenetrable box (time/) is an axis-aligned box moved by disp: a

@@ -1,6 +1,7 @@
 /* Box walls: the lattice points inside xmin xmax ymin ymax. A box at least
  * three layers thick is impenetrable (soil that crosses its soil-facing
  * side is put back, time/symplectic_euler.c). */
+#include <math.h>
 #include <stddef.h>
 
 #include "sandsph/walls/shapes.h"
@@ -43,7 +44,19 @@ static void box_bounds(const void *instance, double lo[2], double hi[2]) {
   lo[0] = BOX(w)[0], hi[0] = BOX(w)[1], lo[1] = BOX(w)[2], hi[1] = BOX(w)[3];
 }
 
+/* A plate (its long side at least 4 times its short one: a gate, a base,
+ * a sheet) has its faces across the long side only: its ends are a few
+ * particles wide. A block meets the soil with both pairs of faces. */
+static double box_normal_speed(const void *instance, const double v[2]) {
+  const struct sph_wall_config *w = instance;
+  const double bw = BOX(w)[1] - BOX(w)[0], bh = BOX(w)[3] - BOX(w)[2];
+  if (bw >= 4.0 * bh) return fabs(v[1]);
+  if (bh >= 4.0 * bw) return fabs(v[0]);
+  return fmax(fabs(v[0]), fabs(v[1]));
+}
+
 const struct wall_shape wall_shape_box = {
     .config = {.section = "wall", .selector = "shape", .name = "box", .keys = box_keys,
-               .nkeys = 1, .check = box_check, .bounds = box_bounds},
+               .nkeys = 1, .check = box_check, .bounds = box_bounds,
+               .normal_speed = box_normal_speed},
     .on_lattice = box_on_lattice, .setup = box_setup};

@@ -88,8 +88,15 @@ static void segment_bounds(const void *instance, double lo[2], double hi[2]) {
   lo[1] = fmin(g[1], g[3]), hi[1] = fmax(g[1], g[3]);
 }
 
+/* Its faces are along the segment: only the motion across it counts. */
+static double segment_normal_speed(const void *instance, const double v[2]) {
+  double t[2], n[2];
+  segment_frame(instance, t, n);
+  return fabs(v[0] * n[0] + v[1] * n[1]);
+}
+
 const struct wall_shape wall_shape_segment = {
     .config = {.section = "wall", .selector = "shape", .name = "segment",
                .keys = segment_keys, .nkeys = 1, .check = segment_check,
-               .bounds = segment_bounds},
+               .bounds = segment_bounds, .normal_speed = segment_normal_speed},
     .place = segment_place, .occupies = segment_occupies, .setup = segment_setup};

@@ -44,9 +44,10 @@ r = subprocess.run([sys.executable, tool, "--check", cfg], capture_output=True, 
 print(r.stdout.strip())
 rep.check(r.returncode == 0, "tools/make_scenes.py --check config/ exits 0")
 
-lonely = [n for n in sc.names() if sc.twin(n) is None]
+lonely = [n for n in sc.names() if sc.twin(n) is None and not n.startswith("example_")]
 rep.check(lonely == ["backstop_type2_15_heel_quick", "backstop_type2_30_filled_quick"],
-          "every scene has its quick/paper twin but the numerical variants (heel, filled) (%s)" % lonely)
+          "every scene has its quick/paper twin but the numerical variants (heel, filled) and the "
+          "worked examples of docs/building_scenes.md (%s)" % lonely)
 
 # the geometry: each indenter face at its named angle, the paper twin's
 # coordinates those of the quick one moved by the change of 3 spacings

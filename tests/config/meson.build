@@ -53,3 +53,9 @@ test('config-bad-scenes', python3,
 test('config-scene-files', python3,
   args: [files('check_scene_files.py'), meson.project_source_root() / 'config'],
   env: test_env, suite: 'config', timeout: 60)
+
+# docs/building_scenes.md: its scene files exist, are generated, pass
+# `sandsph check` and run 20 steps; every key it names is in docs/config.md.
+test('config-scene-examples', python3,
+  args: [files('check_scene_examples.py'), sandsph_exe],
+  env: test_env, suite: 'config', timeout: 120)

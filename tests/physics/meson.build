@@ -17,6 +17,9 @@ foreach t : [
     ['softening', 'check_softening.py', []],
     ['circle-wall', 'check_circle_wall.py', []],
     ['rotating-wall', 'check_rotating_wall.py', []],
+    ['wall-stop', 'check_wall_stop.py', []],
+    ['processes', 'check_processes.py', []],
+    ['jitter', 'check_jitter.py', []],
   ]
   test('physics-' + t[0], python3,
        args: [files(t[1]), sandsph_exe] + t[2],

@@ -17,13 +17,14 @@
 #define SPH_MAX_MATERIALS 16
 #define SPH_MAX_REGIONS 32
 #define SPH_MAX_WALLS 32
+#define SPH_MAX_PROCESSES 8
 #define SPH_MAX_VERTICES 32
 #define SPH_WALL_GEOM_MAX (2 * SPH_MAX_VERTICES) /* doubles of a wall shape's parameters */
 
 /* Sizes of the bookkeeping tables at the end of struct sph_config. */
-#define SPH_CONFIG_MAX_SECTIONS 16     /* sections in the schema */
+#define SPH_CONFIG_MAX_SECTIONS 20     /* sections in the schema */
 #define SPH_CONFIG_MAX_SECTION_KEYS 24 /* keys in one section */
-#define SPH_CONFIG_MAX_PLUGINS 16      /* registered plug-ins (wall shapes) */
+#define SPH_CONFIG_MAX_PLUGINS 16      /* registered plug-ins of one section */
 #define SPH_CONFIG_MAX_OVERRIDES 64    /* --set options */
 #define SPH_CONFIG_OVERRIDE_MAX 256    /* kept text of one --set, for messages */
 
@@ -41,6 +42,10 @@ enum sph_wall_stress { sph_wall_stress_diagonal = 0, sph_wall_stress_isotropic =
 enum sph_wall_side { sph_wall_side_left = 0, sph_wall_side_right = 1 };
 enum sph_qs_check { sph_qs_off = 0, sph_qs_warn = 1, sph_qs_stop = 2 };
 enum sph_qs_mode { sph_qs_given = 0, sph_qs_auto = 1 };
+enum sph_process_every { sph_every_shortening = 0, sph_every_time = 1 };
+enum sph_process_surface {
+  sph_surface_flat = 0, sph_surface_slope = 1, sph_surface_fill_lows = 2
+};
 
 /* What [run] quasi_static = auto chose (src/config/quasi_static.c). */
 struct sph_qs_choice {
@@ -103,6 +108,28 @@ struct sph_wall_config {
   int mobile;                  /* derived: velocity != 0 */
   double angular_velocity;     /* rad/s about pivot after the geostatic stage (ramped) */
   double pivot[2];             /* m, the centre of the rotation (required with it) */
+  double stop_time;            /* s of push time after which the wall rests; 0 = never */
+  double stop_travel;          /* m of translation after which it rests; 0 = no limit */
+};
+
+/* [process.NAME]: a timed process of the push stage that adds or removes
+ * particles between steps (src/process/: one plug-in per kind). */
+struct sph_process_config {
+  char name[SPH_NAME_MAX];
+  int line;
+  int kind;                    /* a process plug-in (process/processes.c) */
+  int every;                   /* enum sph_process_every */
+  double interval;             /* m of shortening or s of time between actions; 0 = once */
+  double start;                /* the first action at this shortening (m) or time (s) */
+  int surface;                 /* enum sph_process_surface */
+  double level;                /* m: flat surface height, or the point's height (slope) */
+  double slope;                /* deg: surface dip, rising towards +x */
+  double point_x;              /* m: the slope passes through (point_x, level) */
+  double margin;               /* m: fill_lows fills up to the highest point - margin */
+  /* the kinds' own keys (their plug-ins) */
+  char material[SPH_NAME_MAX]; /* sedimentation: a [material.NAME] */
+  int marker;                  /* sedimentation: marker (colour) of the new particles */
+  char wall[SPH_NAME_MAX];     /* remove_wall: a [wall.NAME] */
 };
 
 struct sph_config {
@@ -122,6 +149,8 @@ struct sph_config {
 
   /* [particles] */
   double spacing;              /* m, Delta */
+  double jitter;               /* soil offset from the lattice, fraction of Delta (scene/jitter.c) */
+  long jitter_seed;            /* replica seed of the jitter */
 
   /* [kernel] */
   int kernel;                  /* enum sph_kernel_type */
@@ -201,10 +230,11 @@ struct sph_config {
   double qs_kinetic;           /* [run] quasi_static_kinetic: rho V^2 E / (rho g H)^2 */
   double qs_inertial;          /* [run] quasi_static_inertial: (V/H) dx sqrt(rho/(rho g H)) */
 
-  int nmaterials, nregions, nwalls;
+  int nmaterials, nregions, nwalls, nprocesses;
   struct sph_material_config materials[SPH_MAX_MATERIALS];
   struct sph_region_config regions[SPH_MAX_REGIONS];
   struct sph_wall_config walls[SPH_MAX_WALLS];
+  struct sph_process_config processes[SPH_MAX_PROCESSES];
 
   /* Bookkeeping for messages (filled by config_load; everything from
    * section_line on is not configuration). A "where" value is > 0 for the
@@ -215,6 +245,7 @@ struct sph_config {
   int material_where[SPH_MAX_MATERIALS][SPH_CONFIG_MAX_SECTION_KEYS];
   int region_where[SPH_MAX_REGIONS][SPH_CONFIG_MAX_SECTION_KEYS];
   int wall_where[SPH_MAX_WALLS][SPH_CONFIG_MAX_SECTION_KEYS];
+  int process_where[SPH_MAX_PROCESSES][SPH_CONFIG_MAX_SECTION_KEYS];
   int noverrides;
   char override_text[SPH_CONFIG_MAX_OVERRIDES][SPH_CONFIG_OVERRIDE_MAX];
   struct sph_qs_choice qs_choice; /* derived by config_load */
@@ -300,18 +331,20 @@ extern const int config_nsections;
 
 /* ---- Plug-ins that own their keys ---------------------------------------
  * A plug-in is one value of an enum key of an instance section (a wall
- * shape: [wall.NAME] shape = circle) with the keys only it reads, its
+ * shape: [wall.NAME] shape = circle; a process: [process.NAME] kind =
+ * erosion) with the keys only it reads, its
  * checks and the extent of its geometry. Registered before any config is
  * loaded (walls/shapes.c: walls_register_shapes), it is then part of the
  * schema: its name is a value of the enum, its keys are required (no
  * default) when it is chosen and refused otherwise, its checks run with
  * the others, and docs/config.md lists it. Its keys' offsets point into the
  * instance struct (for walls: into struct sph_wall_config's geom block,
- * which the shapes share, so a plug-in key has no default). */
+ * which the shapes share, so a wall plug-in key has no default; a process
+ * kind's keys have their own fields and may have one). */
 struct config_check; /* a plug-in's view of the instance being checked */
 struct config_plugin {
-  const char *section;      /* "wall" */
-  const char *selector;     /* the enum key choosing it: "shape" */
+  const char *section;      /* "wall" or "process" */
+  const char *selector;     /* the enum key choosing it: "shape" or "kind" */
   const char *name;         /* its value: "circle" */
   const struct config_key *keys;
   int nkeys;
@@ -319,6 +352,10 @@ struct config_plugin {
   void (*check)(struct config_check *ck, const void *instance);
   /* Its geometry's extent at rest (the drive-out-of-the-domain check). */
   void (*bounds)(const void *instance, double lo[2], double hi[2]);
+  /* The fastest speed at which one of its faces moves along its own normal
+   * when it translates at v (the speed check); NULL: |v| (no face that
+   * motion could slide along). */
+  double (*normal_speed)(const void *instance, const double v[2]);
 };
 /* Adds p to the schema (once; again is a no-op); returns the enum value
  * that selects it. Aborts on a schema that cannot hold it (an internal
@@ -327,6 +364,9 @@ int config_register_plugin(const struct config_plugin *p);
 /* Adds every constitutive model's own keys to [material] (once; the models
  * are below config, so the schema takes them from their registry). */
 void config_register_models(void);
+/* The push time at which wall w's motion ends ([wall] stop_time, or when
+ * its ramped translation has covered stop_travel), INFINITY if never. */
+double config_wall_stop_time(const struct sph_wall_config *w);
 /* The plug-in of section `section` whose enum value is `id`, or NULL. */
 const struct config_plugin *config_plugin_of(const char *section, int id);
 

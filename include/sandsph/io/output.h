@@ -79,6 +79,7 @@ struct sph_output_entry {
   long step;
   long long n;       /* particles in the file */
   char file[32];     /* "snap_NNNNN.h5", relative to the run directory */
+  int vertex;        /* it has a "vertex" dataset 0..n-1 (ids with gaps: processes) */
 };
 
 /* Writes dir/snapshots.xdmf (via dir/snapshots.xdmf.tmp and rename) for

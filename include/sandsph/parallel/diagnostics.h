@@ -30,6 +30,11 @@ struct sph_diagnostics {
    * on each wall: NaN until wall_forces_compute (parallel/wall_forces.h) */
   int nwalls;
   double wall_force[SPH_MAX_WALLS][3];
+  /* the particle ledger (struct sph_ledger), in series.csv with [process]
+   * sections only: initial + added - removed = n_soil + n_wall */
+  int ledger;
+  long n_initial, n_added, n_removed;
+  double mass_initial, mass_added, mass_removed; /* kg/m of soil */
 };
 
 /* tot[0..nq) = the sums over every cell column of the rank-local

@@ -34,6 +34,7 @@ struct sph_wall {
   double box[4];        /* xmin xmax ymin ymax at rest */
   double omega;         /* rad/s target angular velocity about pivot (ramped as velocity) */
   double pivot[2];      /* rotation centre at rest; moves with disp; torques about it */
+  double t_stop;        /* push time after which the wall rests (INFINITY: never) */
 };
 
 /* Per-material constants used in the loops. */
@@ -170,6 +171,20 @@ struct sph_timings {
   long n_snap, n_ckpt;
 };
 
+/* The timed processes of the push (process/) and the particle ledger:
+ * part of the checkpointed state. Counts are global (every rank alike). */
+struct sph_process_state {
+  double next_due;      /* shortening (m) or time (s) of the next action; INFINITY: done */
+  long actions;         /* actions done */
+  long added, removed;  /* particles */
+};
+struct sph_ledger {
+  int64_t next_gid;     /* the global id of the next new particle */
+  int64_t n_initial, n_added, n_removed; /* particles (soil and wall) */
+  double m_initial, m_added, m_removed;  /* kg/m */
+  struct sph_process_state proc[SPH_MAX_PROCESSES];
+};
+
 struct sph_sim {
   struct sph_config cfg;
   MPI_Comm comm;
@@ -215,6 +230,7 @@ struct sph_sim {
   struct sph_control ctl;     /* stop requests, control flags (control/) */
   struct sph_qs_watch qs;     /* quasi-static watch (run/push.c) */
   struct sph_timings timers;  /* push-stage timings (io/timings.c) */
+  struct sph_ledger ledger;   /* processes and the particle ledger (process/) */
 };
 
 /* Owned particle range (owned particles are contiguous after a rebuild). */

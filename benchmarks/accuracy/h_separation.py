@@ -183,7 +183,7 @@ def fit(path):
               "%.0f %% | %.2f | %s s |" % (
             p["series"], 1e3 * p["D"], p["hr"], 1e3 * p["h"], len(p["seeds"]), " ".join(p["seeds"]),
             ms(p["chord_deg"]), ms(p["toe_crest_deg"]), ms(p["fit_deg"]), ms(p["chord_10_12_deg"]),
-            ms(p["toe_crest_10_12_deg"]), "–".join(sorted({"%d" % t for t in p["thrusts_forward"]})),
+            ms(p["toe_crest_10_12_deg"]), "–".join("%d" % t for t in sorted({min(p["thrusts_forward"]), max(p["thrusts_forward"])})),
             mm(p["decollement_mm"]), mm(p["decollement_band_mm"]), np.mean(p["on_cone_pct"]),
             np.mean(p["sxx_syy_low"]), "%.0f" % min(p["wall_s"]) + (
                 "–%.0f" % max(p["wall_s"]) if len(p["wall_s"]) > 1 else "")))

@@ -50,6 +50,10 @@ static const struct config_enum_name wall_stress_names[] = {
     {"diagonal", sph_wall_stress_diagonal},
     {"isotropic", sph_wall_stress_isotropic},
     {NULL, 0}};
+static const struct config_enum_name engine_names[] = {
+    {"tasks", sph_engine_tasks},
+    {"owned", sph_engine_owned},
+    {NULL, 0}};
 static const struct config_enum_name dp_match_names[] = {
     {"plane_strain", sph_dp_plane_strain},
     {"compression_cone", sph_dp_compression_cone},
@@ -249,6 +253,12 @@ static const struct config_key parallel_keys[] = {
      .doc = "task blocks per rank: runs of owned cells of about equal measured cost, each "
             "more than a cell column long (so that a block touches only the two beside it); "
             "0 = 4 per thread"},
+    {.name = "engine", ENUM(engine_names), .unit = "", .def = "tasks", .offset = CFG(engine),
+     .doc = "how a rank's threads run a step: `tasks`, a graph of OpenMP tasks any thread "
+            "may run (a thread slowed by another process runs fewer blocks); `owned`, each "
+            "thread always runs the same blocks, ordered by flags (1.4x faster at 2 threads "
+            "on an idle machine, docs/performance.md; a slowed thread holds every step up). "
+            "Results are the same bits either way"},
     {.name = "trace_steps", INT, .unit = "steps", .def = "0", IN(0, 100000),
      .offset = CFG(trace_steps),
      .doc = "record every task (thread, phase, block, start, end) of this many push steps "

@@ -6,6 +6,7 @@
 
 #include <math.h>
 #include <omp.h>
+#include <sched.h>
 #include <string.h>
 
 #include "sandsph/core/error.h"
@@ -33,6 +34,8 @@ void step_init(struct sph_sim *s) {
   tk->cap = s->grid.ncx + 2;
   tk->cells = sph_calloc((size_t)tk->cap + 1, sizeof *tk->cells);
   tk->tok = sph_calloc(2 * (size_t)tk->cap + 2, 1);
+  tk->flags = sph_calloc(2 * (size_t)tk->cap + 2, sizeof *tk->flags);
+  tk->epoch = 0;
   tk->maxima = sph_calloc((size_t)tk->cap, sizeof *tk->maxima);
   tk->bad = sph_calloc((size_t)tk->cap, sizeof *tk->bad);
   tk->block_s = sph_calloc((size_t)tk->cap, sizeof *tk->block_s);
@@ -56,6 +59,7 @@ void step_free(struct sph_sim *s) {
   struct sph_tasks *tk = &s->par.tasks;
   free(tk->cells);
   free(tk->tok);
+  free(tk->flags);
   free(tk->maxima);
   free(tk->bad);
   free(tk->block_s);
@@ -401,13 +405,96 @@ static void step_graph(struct sph_sim *s, int nb, double t_new, int has_halo) {
   }
 }
 
+/* [parallel] engine = owned: the same blocks and passes, but block k
+ * always runs on thread k * T / nb (its data stays in that core's cache),
+ * the passes ordered by flags holding the step whose pass last finished, a
+ * block waiting only for its neighbours (spin with pause, then
+ * sched_yield, so an oversubscribed core lets the owner run); thread 0
+ * makes the MPI calls. 1.4x the task graph at 2 threads on an idle machine
+ * (docs/performance.md), but a thread that another process slows holds up
+ * every step. */
+static void flag_set(long *f, long ep) { __atomic_store_n(f, ep, __ATOMIC_RELEASE); }
+
+static void flag_wait(const long *f, long ep) {
+  for (int spins = 0; __atomic_load_n(f, __ATOMIC_ACQUIRE) < ep;) {
+    if (spins > 2000) {
+      sched_yield();
+      continue;
+    }
+    spins++;
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+  }
+}
+
+static void halo_wait_timed(struct sph_sim *s, int fields) {
+  struct task_clock c = task_start();
+  halo_wait(s, fields);
+  task_stop(s, c, SPH_PHASE_HALO, -1, 1);
+}
+
+static void step_owned(struct sph_sim *s, int nb, double t_new, int has_halo) {
+  struct sph_tasks *tk = &s->par.tasks;
+  const long ep = ++tk->epoch;
+  long *f_p = tk->flags, *f_r = f_p + nb, *f_state = f_r + nb, *f_walls = f_state + 1;
+#pragma omp parallel
+  {
+    const double r0 = MPI_Wtime();
+    const int nt = omp_get_num_threads(), t = omp_get_thread_num();
+    const int k0 = (int)((long)t * nb / nt), k1 = (int)((long)(t + 1) * nb / nt);
+    for (int pass = 0; pass < 2; pass++) { /* interior blocks while the state halo flies */
+      if (t == 0 && pass == 1) {
+        if (has_halo) halo_wait_timed(s, halo_state);
+        flag_set(f_state, ep);
+      }
+      for (int k = k0; k < k1; k++) {
+        const int edge = k == 0 || k == nb - 1;
+        if (edge != (pass == 1)) continue;
+        if (edge) flag_wait(f_state, ep);
+        prepare_block(s, k);
+        flag_set(&f_p[k], ep);
+      }
+    }
+    if (t == 0 && has_halo) {
+      flag_wait(&f_p[0], ep);
+      flag_wait(&f_p[nb - 1], ep);
+      struct task_clock c = task_start();
+      halo_post(s, halo_walls);
+      task_stop(s, c, SPH_PHASE_HALO, -1, 1);
+    }
+    for (int pass = 0; pass < 2; pass++) { /* only the edge blocks wait for the wall halo */
+      if (t == 0 && pass == 1) {
+        if (has_halo) halo_wait_timed(s, halo_walls);
+        prepare_ghosts(s);
+        flag_set(f_walls, ep);
+      }
+      for (int k = k0; k < k1; k++) {
+        const int edge = k == 0 || k == nb - 1;
+        if (edge != (pass == 1)) continue;
+        if (edge) flag_wait(f_walls, ep);
+        if (k > 0) flag_wait(&f_p[k - 1], ep);
+        if (k + 1 < nb) flag_wait(&f_p[k + 1], ep);
+        rates_block(s, k);
+        flag_set(&f_r[k], ep);
+      }
+    }
+    for (int k = k0; k < k1; k++) { /* the update once the neighbours have read */
+      if (k > 0) flag_wait(&f_r[k - 1], ep);
+      if (k + 1 < nb) flag_wait(&f_r[k + 1], ep);
+      update_block(s, k, t_new);
+    }
+    if (t < tk->nthreads) tk->busy[t][SPH_PHASE_N] += MPI_Wtime() - r0;
+  }
+}
+
 static int tasks_allowed(const struct sph_sim *s) {
   return s->par.mpi_thread_level >= MPI_THREAD_SERIALIZED ||
          (omp_get_max_threads() == 1 && !getenv("SANDSPH_NO_TASKS"));
 }
 
 int step_uses_team(const struct sph_sim *s) {
-  return tasks_allowed(s) && omp_get_max_threads() > 1;
+  return tasks_allowed(s) && omp_get_max_threads() > 1 && s->cfg.engine == sph_engine_tasks;
 }
 
 /* One step. With MPI below SERIALIZED (SANDSPH_NO_TASKS=1 asks for
@@ -452,17 +539,21 @@ void step_advance(struct sph_sim *s) {
     double halo_busy0 = 0.0;
     for (int t = 0; t < tk->nthreads; t++) halo_busy0 += tk->busy[t][SPH_PHASE_HALO];
     const double r0 = MPI_Wtime();
-    if (omp_in_parallel()) { /* the stage's team (control/stage.c): this is its main thread */
-#pragma omp taskgroup
-      step_graph(s, nb, t_new, has_halo);
+    if (s->cfg.engine == sph_engine_owned && !omp_in_parallel()) {
+      step_owned(s, nb, t_new, has_halo); /* adds each thread's time in it itself */
     } else {
+      if (omp_in_parallel()) { /* the stage's team (control/stage.c): this is its main thread */
+#pragma omp taskgroup
+        step_graph(s, nb, t_new, has_halo);
+      } else {
 #pragma omp parallel
 #pragma omp single nowait
-      step_graph(s, nb, t_new, has_halo);
+        step_graph(s, nb, t_new, has_halo);
+      }
+      /* every thread was in the graph (running its tasks or idle) meanwhile */
+      const double in_graph = MPI_Wtime() - r0;
+      for (int t = 0; t < tk->nthreads; t++) tk->busy[t][SPH_PHASE_N] += in_graph;
     }
-    /* every thread was in the graph (running its tasks or idle) meanwhile */
-    const double in_graph = MPI_Wtime() - r0;
-    for (int t = 0; t < tk->nthreads; t++) tk->busy[t][SPH_PHASE_N] += in_graph;
     double halo_busy1 = 0.0;
     for (int t = 0; t < tk->nthreads; t++) halo_busy1 += tk->busy[t][SPH_PHASE_HALO];
     t_halo += halo_busy1 - halo_busy0;

@@ -2,7 +2,8 @@
 fast mobile wall, plastic yielding, particles migrating between ranks) on
 ranks x threads = 1x1, 1x2, 1x4, 2x1, 2x2, 2x3, 3x1, 4x1 (oversubscribed), and
 task blocks of any bounds (one block; 13 per rank, which cut cell columns) or
-none (the passes in sequence, SANDSPH_NO_TASKS), must give
+none (the passes in sequence, SANDSPH_NO_TASKS), and the owned-block engine
+([parallel] engine = owned), must give
 bit-for-bit the same final particle state (every dataset of the snapshot,
 compared by global id) and the same time series (deterministic
 reductions), the walls' forces and torques of every row included."""
@@ -72,7 +73,10 @@ for ranks, threads in layouts[1:]:
 for what, ranks, threads, sets, env in (
         ("one task block", 1, 2, ["parallel.task_blocks=1"], None),
         ("13 task blocks per rank", 2, 2, ["parallel.task_blocks=13"], None),
-        ("no tasks (SANDSPH_NO_TASKS)", 1, 2, [], {"SANDSPH_NO_TASKS": "1"})):
+        ("no tasks (SANDSPH_NO_TASKS)", 1, 2, [], {"SANDSPH_NO_TASKS": "1"}),
+        ("engine = owned", 1, 2, ["parallel.engine=owned"], None),
+        ("engine = owned, 13 blocks per rank", 2, 2,
+         ["parallel.engine=owned", "parallel.task_blocks=13"], None)):
     d, _, _ = run(ranks, threads, sets, env)
     snap = scenelib.load(scenelib.snapshots(d)[-1])
     diff = [k for k in ref if k != "attrs" and not np.array_equal(ref[k], snap[k])]

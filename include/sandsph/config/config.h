@@ -39,6 +39,7 @@ enum sph_shape {
 };
 enum sph_slip { sph_slip_noslip = 0, sph_slip_freeslip = 1, sph_slip_coulomb = 2 };
 enum sph_wall_stress { sph_wall_stress_diagonal = 0, sph_wall_stress_isotropic = 1 };
+enum sph_engine { sph_engine_tasks = 0, sph_engine_owned = 1 };
 enum sph_wall_side { sph_wall_side_left = 0, sph_wall_side_right = 1 };
 enum sph_qs_check { sph_qs_off = 0, sph_qs_warn = 1, sph_qs_stop = 2 };
 enum sph_qs_mode { sph_qs_given = 0, sph_qs_auto = 1 };
@@ -184,6 +185,7 @@ struct sph_config {
   double balance_trigger;      /* re-split when max/mean cost - 1 exceeds it */
   long balance_interval;       /* steps between imbalance checks (0 = never) */
   int task_blocks;             /* OpenMP task blocks per rank (0 = auto) */
+  int engine;                  /* enum sph_engine: how a rank's threads run the step */
   int trace_steps;             /* push steps whose tasks are traced (0 = off) */
 
   /* [geostatic] */

@@ -107,6 +107,9 @@ struct sph_tasks {
   int cap;                  /* blocks allocated */
   int *cells;               /* nb + 1 bounds: block k owns local cells [cells[k], cells[k+1]) */
   char *tok;                /* 2 * cap + 2 dependency tokens: prepared, rates done, halos in */
+  long *flags;              /* [parallel] engine = owned: 2 * cap + 2 pass flags (the step
+                             * whose pass last finished) */
+  long epoch;
   double (*maxima)[4];      /* per block: displacement^2 (walls before their move), v^2,
                              * a^2, displacement^2 (walls moved) */
   size_t *bad;              /* per block: first particle that blew up, or SIZE_MAX */

@@ -110,8 +110,10 @@ rep.check(not diff, "3x2 with artificial stress, cubic spline, free slip, isotro
           "bit-identical to 1x1%s" % ("" if not diff else " (differ: %s)" % ", ".join(diff)))
 
 # The fast paths change no bit: the neighbour lists (off: the cell walk of
-# every pair loop), the vector pair loop (off: the scalar one; on a CPU
-# without AVX-512 both runs take the scalar loop), each kernel.
+# every pair loop), the vector loops (off: the scalar ones), the portable
+# lanes (core/lanes.h; every x86-64 runs them, so this row compares two
+# different code paths on any CPU, where "no vector loop" is trivially equal
+# on a CPU that has no vector variant), each kernel.
 def same_as(ref_state, d):
     snap = scenelib.load(scenelib.snapshots(d)[-1])
     return [k for k in ref_state if k != "attrs" and not np.array_equal(ref_state[k], snap[k])]
@@ -123,6 +125,7 @@ for name, sets in (("Wendland C2", []), ("cubic spline", ["kernel.type=cubic_spl
     fast_series = open(scenelib.os.path.join(fast_dir, "series.csv")).read()
     for what, env in (("no neighbour lists", {"SANDSPH_NO_NLIST": "1"}),
                       ("no vector loop", {"SANDSPH_NO_SIMD": "1"}),
+                      ("the portable lanes", {"SANDSPH_LANES": "portable"}),
                       ("no neighbour lists, 2x2", {"SANDSPH_NO_NLIST": "1"})):
         lay = (2, 2) if "2x2" in what else (1, 1)
         d, _, _ = run(lay[0], lay[1], sets, env)

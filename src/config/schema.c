@@ -248,6 +248,12 @@ static const struct config_key parallel_keys[] = {
      .doc = "steps after which a load-imbalance check is due; it runs at the next "
             "neighbour rebuild (which the motion decides), so results do not change; "
             "0 = keep the initial split"},
+    {.name = "ranks_y", INT, .unit = "", .def = "0", IN(0, 65536), .offset = CFG(ranks_y),
+     .doc = "ranks along y (the vertical) of the decomposition: the ranks form ranks/ranks_y "
+            "slabs of cell columns along x, each cut into ranks_y runs of rows, all at equal "
+            "measured cost; it must divide the rank count. 0 = the fewest that leave every "
+            "slab at least 2 columns wide (1 while the ranks are at most half the columns). "
+            "Results are the same bits on any split"},
     {.name = "task_blocks", INT, .unit = "", .def = "0", IN(0, 4096),
      .offset = CFG(task_blocks),
      .doc = "task blocks per rank: runs of owned cells of about equal measured cost, each "

@@ -17,11 +17,9 @@
  * velocity (vx, vy), material M" into where. Collective. */
 static void fastest_particle(const struct sph_sim *s, char *where, size_t n) {
   const struct sph_particles *p = &s->p;
-  const struct sph_grid *g = &s->grid;
-  const int ncol = g->col_hi - g->col_lo, ncy = g->ncy;
   size_t best = SIZE_MAX;
   double v2max = -1.0;
-  for (size_t i = g->cell_start[ncy]; i < g->cell_start[(ncol + 1) * ncy]; i++) {
+  for (size_t i = sim_owned_begin(s); i < sim_owned_end(s); i++) {
     if (p->kind[i] != sph_kind_soil) continue;
     const double v2 = p->v[0][i] * p->v[0][i] + p->v[1][i] * p->v[1][i];
     if (v2 > v2max) v2max = v2, best = i;

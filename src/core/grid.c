@@ -46,12 +46,51 @@ int grid_row_of(const struct sph_grid *g, double y) {
   return c;
 }
 
-void grid_set_columns(struct sph_grid *g, int col_lo, int col_hi) {
+void grid_set_rect(struct sph_grid *g, int col_lo, int col_hi, int row_lo, int row_hi) {
+  if (col_lo < 0 || col_hi > g->ncx || col_lo >= col_hi || row_lo < 0 || row_hi > g->ncy ||
+      row_lo >= row_hi)
+    sph_error("internal: rectangle columns %d..%d rows %d..%d outside the %d x %d cells",
+              col_lo, col_hi, row_lo, row_hi, g->ncx, g->ncy);
   g->col_lo = col_lo;
   g->col_hi = col_hi;
-  g->ncx_local = col_hi - col_lo + 2;
-  g->ncells = g->ncx_local * g->ncy;
+  g->row_lo = row_lo;
+  g->row_hi = row_hi;
+  g->nxo = col_hi - col_lo;
+  g->nyo = row_hi - row_lo;
+  g->ry_lo = row_lo > 0 ? row_lo - 1 : 0;
+  g->ry_hi = row_hi < g->ncy ? row_hi + 1 : g->ncy;
+  g->ncells_owned = g->nxo * g->nyo;
+  g->ncells = g->ncells_owned + 2 * (g->ry_hi - g->ry_lo) +
+              g->nxo * ((row_lo > 0) + (row_hi < g->ncy));
   g->cell_start = sph_realloc(g->cell_start, (g->ncells + 1) * sizeof(size_t));
+}
+
+int grid_local_cell(const struct sph_grid *g, int col, int row) {
+  if (row < g->ry_lo || row >= g->ry_hi) return -1;
+  const int lx = col - g->col_lo, ly = row - g->row_lo, nre = g->ry_hi - g->ry_lo;
+  if (lx < -1 || lx > g->nxo) return -1;
+  if (lx == -1) return g->ncells_owned + row - g->ry_lo;
+  if (lx == g->nxo) return g->ncells_owned + nre + row - g->ry_lo;
+  if (ly >= 0 && ly < g->nyo) return lx * g->nyo + ly;
+  const int below = g->ncells_owned + 2 * nre;
+  return ly < 0 ? below + lx : below + (g->row_lo > 0 ? g->nxo : 0) + lx;
+}
+
+void grid_global_cell(const struct sph_grid *g, int cell, int *col, int *row) {
+  const int nre = g->ry_hi - g->ry_lo;
+  int c = cell - g->ncells_owned;
+  if (c < 0) {
+    *col = g->col_lo + cell / g->nyo;
+    *row = g->row_lo + cell % g->nyo;
+  } else if (c < 2 * nre) {
+    *col = c < nre ? g->col_lo - 1 : g->col_hi;
+    *row = g->ry_lo + c % nre;
+  } else {
+    c -= 2 * nre;
+    const int below = g->row_lo > 0 ? g->nxo : 0;
+    *col = g->col_lo + (c < below ? c : c - below);
+    *row = c < below ? g->row_lo - 1 : g->row_hi;
+  }
 }
 
 void grid_sort_particles(struct sph_grid *g, struct sph_particles *p) {

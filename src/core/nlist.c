@@ -55,10 +55,10 @@ static void sort_by_length(uint32_t *v, size_t n, const size_t *start) {
 
 static void build_groups(struct nlist_groups *gr, const struct sph_nlist *nl,
                          const struct sph_grid *g, const struct sph_particles *p, int walls) {
-  const int L = NLIST_LANES, ncy = g->ncy;
+  const int L = NLIST_LANES;
   size_t maxcol = 0;
-  for (int col = 1; col < g->ncx_local - 1; col++) {
-    const size_t c = g->cell_start[(col + 1) * ncy] - g->cell_start[col * ncy];
+  for (int col = 0; col < g->nxo; col++) {
+    const size_t c = grid_column_end(g, col) - grid_column_begin(g, col);
     if (c > maxcol) maxcol = c;
   }
   uint32_t *scratch = sph_malloc((maxcol + 1) * sizeof *scratch);
@@ -66,8 +66,8 @@ static void build_groups(struct nlist_groups *gr, const struct sph_nlist *nl,
   size_t ng = 0, rows = 0;
   for (int pass = 0; pass < 2; pass++) {
     ng = rows = 0;
-    for (int col = 1; col < g->ncx_local - 1; col++) {
-      const size_t b = g->cell_start[col * ncy], e = g->cell_start[(col + 1) * ncy];
+    for (int col = 0; col < g->nxo; col++) {
+      const size_t b = grid_column_begin(g, col), e = grid_column_end(g, col);
       /* the column's particles of this kind; walls by decreasing list
        * length, so that a group's lanes have lists of similar length */
       size_t nc = 0;
@@ -143,9 +143,8 @@ void nlist_group_range(const struct nlist_groups *gr, size_t begin, size_t end, 
 }
 
 int nlist_column_boundary(const struct sph_grid *g, const struct sph_particles *p, size_t b) {
-  if (b >= p->n) return 1;
-  const int col = p->cell[b] / g->ncy;
-  return g->cell_start[col * g->ncy] == b;
+  if (b >= p->n || p->cell[b] >= g->ncells_owned) return 1; /* the end of the owned ones */
+  return grid_column_begin(g, p->cell[b] / g->nyo) == b;
 }
 
 static void free_groups(struct nlist_groups *gr) {

@@ -608,13 +608,14 @@ int checkpoint_read(struct sph_sim *s, const char *path) {
   }
   s->resumed = 1;
   /* a fresh split from the reference positions (any rank count) */
-  int ncx = s->grid.ncx;
-  double *cost = sph_calloc(ncx, sizeof(double));
-  for (size_t i = 0; i < p->n; i++) cost[grid_column_of(&s->grid, p->xr[0][i])] += 1.0;
-  MPI_Allreduce(MPI_IN_PLACE, cost, ncx, MPI_DOUBLE, MPI_SUM, s->comm);
-  decomposition_split(cost, ncx, s->nranks, s->par.col_bounds);
+  const int ncx = s->grid.ncx, ncy = s->grid.ncy;
+  double *cost = sph_calloc((size_t)ncx * ncy + 1, sizeof(double));
+  for (size_t i = 0; i < p->n; i++)
+    cost[(size_t)grid_column_of(&s->grid, p->xr[0][i]) * ncy + grid_row_of(&s->grid, p->xr[1][i])] += 1.0;
+  MPI_Allreduce(MPI_IN_PLACE, cost, ncx * ncy, MPI_DOUBLE, MPI_SUM, s->comm);
+  decomposition_split(&s->par.dec, cost, ncx, ncy);
   free(cost);
-  grid_set_columns(&s->grid, s->par.col_bounds[s->rank], s->par.col_bounds[s->rank + 1]);
+  decomposition_apply(s);
   long rebuilds = s->rebuilds;
   halo_rebuild_from(s, 1);
   s->rebuilds = rebuilds;

@@ -1,6 +1,7 @@
 /* Global measures (paper eqs. 14-16). Sums are formed per cell column in
- * (cell, gid) order, gathered to rank 0 in global column order and added
- * there in that order: the same bits on any decomposition and thread count. */
+ * (cell, gid) order (up the column, across the ranks that share it),
+ * gathered to rank 0 in global column order and added there in that
+ * order: the same bits on any decomposition and thread count. */
 #include <math.h>
 #include <string.h>
 
@@ -8,9 +9,22 @@
 #include "sandsph/parallel/diagnostics.h"
 #include "sandsph/state/sim.h"
 
+enum { tag_column = 160 };
+
+void diagnostics_column_begin(const struct sph_sim *s, double *local, int nq) {
+  const struct sph_grid *g = &s->grid;
+  const int n = g->nxo * nq;
+  if (g->row_lo > 0) /* the rank below owns the same columns: a slab's rows */
+    MPI_Recv(local, n, MPI_DOUBLE, s->rank - 1, tag_column, s->comm, MPI_STATUS_IGNORE);
+  else
+    memset(local, 0, (size_t)n * sizeof(double));
+}
+
 void diagnostics_column_sum(const struct sph_sim *s, const double *local, int nq, double *tot) {
   const struct sph_grid *g = &s->grid;
-  const int ncol = g->col_hi - g->col_lo;
+  const struct sph_decomposition *d = &s->par.dec;
+  const int top = g->row_hi == g->ncy;
+  if (!top) MPI_Send(local, g->nxo * nq, MPI_DOUBLE, s->rank + 1, tag_column, s->comm);
   int *counts = NULL, *displs = NULL;
   double *all = NULL;
   for (int q = 0; q < nq; q++) tot[q] = 0.0;
@@ -18,12 +32,14 @@ void diagnostics_column_sum(const struct sph_sim *s, const double *local, int nq
     counts = sph_malloc(s->nranks * sizeof(int));
     displs = sph_malloc(s->nranks * sizeof(int));
     for (int r = 0; r < s->nranks; r++) {
-      counts[r] = (s->par.col_bounds[r + 1] - s->par.col_bounds[r]) * nq;
-      displs[r] = s->par.col_bounds[r] * nq;
+      const int ix = r / d->py, iy = r % d->py;
+      counts[r] = iy == d->py - 1 ? (d->xb[ix + 1] - d->xb[ix]) * nq : 0;
+      displs[r] = d->xb[ix] * nq;
     }
     all = sph_malloc(((size_t)g->ncx * nq + 1) * sizeof(double));
   }
-  MPI_Gatherv(local, ncol * nq, MPI_DOUBLE, all, counts, displs, MPI_DOUBLE, 0, s->comm);
+  MPI_Gatherv(local, top ? g->nxo * nq : 0, MPI_DOUBLE, all, counts, displs, MPI_DOUBLE, 0,
+              s->comm);
   if (s->rank == 0) {
     for (int c = 0; c < g->ncx; c++)
       for (int q = 0; q < nq; q++) tot[q] += all[(size_t)c * nq + q];
@@ -37,13 +53,14 @@ enum { Q_KE, Q_WI, Q_WG, Q_V2, Q_AREA, Q_MASS, Q_A2, Q_NSOIL, Q_NWALL, Q_G2, Q_P
 void diagnostics_compute(struct sph_sim *s, struct sph_diagnostics *d) {
   const struct sph_particles *p = &s->p;
   const struct sph_grid *g = &s->grid;
-  const int ncol = g->col_hi - g->col_lo, ncy = g->ncy;
+  const int ncol = g->nxo;
   double *local = sph_calloc((size_t)ncol * Q_N + 1, sizeof(double));
+  diagnostics_column_begin(s, local, Q_N);
   double vmax = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : vmax)
   for (int c = 0; c < ncol; c++) {
     double *q = local + (size_t)c * Q_N;
-    size_t b = g->cell_start[(c + 1) * ncy], e = g->cell_start[(c + 2) * ncy];
+    const size_t b = grid_column_begin(g, c), e = grid_column_end(g, c);
     for (size_t i = b; i < e; i++) {
       if (p->kind[i] != sph_kind_soil) { q[Q_NWALL] += 1; continue; }
       double m = p->mass[i], V = m / p->rho[i];

@@ -1,17 +1,20 @@
-/* Ghost particles and migration between ranks. Each rank owns a slab of
- * cell columns and keeps one halo column on each side, filled with copies
- * of the neighbour's boundary column (or with periodic images). Both sides
- * hold those particles sorted by (cell, gid), so after a rebuild a per-step
- * exchange is a contiguous pack and unpack of a few fields. */
+/* Ghost particles and migration between ranks. Each rank owns a rectangle
+ * of cells (parallel/decomposition.c) and keeps the ring of cells around
+ * it, filled with copies of the particles of their owners (or with
+ * periodic images along x). A link is one (neighbour rank, wrap) pair;
+ * both sides of a link list its particles in gid order at a rebuild, so a
+ * per-step exchange is a pack and an unpack by index of a few fields. */
 #include "sandsph/parallel/halo.h"
 
 #include <math.h>
 #include <string.h>
 
 #include "sandsph/core/error.h"
+#include "sandsph/parallel/decomposition.h"
 #include "sandsph/sph/rates.h"
 
-enum { tag_rightward = 101, tag_leftward = 102, tag_count = 103 };
+/* tags: + wrap + 1 (a rank pair can have a link per wrap) */
+enum { tag_state = 110, tag_walls = 120, tag_values = 130, tag_count = 140, tag_record = 150 };
 /* A full record (migration, ghosts): every double array, then the
  * identity fields, all as doubles (exact for the integers used). */
 #define ID_COUNT(f, t) +1
@@ -51,13 +54,17 @@ static void ensure(double **buf, size_t *cap, size_t n) {
   *buf = sph_realloc(*buf, *cap * sizeof(double));
 }
 
-static int owner_of_column(const struct sph_sim *s, int col) {
-  int lo = 0, hi = s->nranks - 1;
-  while (lo < hi) {
-    int mid = (lo + hi + 1) / 2;
-    if (s->par.col_bounds[mid] <= col) lo = mid; else hi = mid - 1;
-  }
-  return lo;
+
+static void ensure_idx(size_t **v, size_t *cap, size_t n) {
+  if (*cap >= n) return;
+  *cap = n > 2 * *cap ? n : 2 * *cap;
+  *v = sph_realloc(*v, *cap * sizeof(size_t));
+}
+
+/* The global cell of a particle's reference position. */
+static void cell_of(const struct sph_sim *s, size_t i, int *col, int *row) {
+  *col = grid_column_of(&s->grid, s->p.xr[0][i]);
+  *row = grid_row_of(&s->grid, s->p.xr[1][i]);
 }
 
 /* Cells come from the reference positions xr (= x at a normal rebuild). */
@@ -65,17 +72,18 @@ static void set_owned_cells(struct sph_sim *s) {
   struct sph_particles *p = &s->p;
   const struct sph_grid *g = &s->grid;
   for (size_t i = 0; i < p->n; i++) {
-    int col = grid_column_of(g, p->xr[0][i]);
-    int lc = col - g->col_lo + 1;
-    if (lc < 1 || lc > g->ncx_local - 2)
-      sph_error("owned particle %lld at x = %g is in column %d outside the "
-                "rank's columns %d..%d", (long long)p->gid[i], p->x[0][i], col,
-                g->col_lo, g->col_hi - 1);
-    p->cell[i] = lc * g->ncy + grid_row_of(g, p->xr[1][i]);
+    int col, row;
+    cell_of(s, i, &col, &row);
+    const int lc = grid_local_cell(g, col, row);
+    if (lc < 0 || lc >= g->ncells_owned)
+      sph_error("owned particle %lld at (%g, %g) is in cell (%d, %d) outside the rank's "
+                "columns %d..%d, rows %d..%d", (long long)p->gid[i], p->x[0][i], p->x[1][i],
+                col, row, g->col_lo, g->col_hi - 1, g->row_lo, g->row_hi - 1);
+    p->cell[i] = lc;
   }
 }
 
-/* Sends the owned particles that left the slab to their owners. */
+/* Sends the owned particles that left the rectangle to their owners. */
 static void migrate(struct sph_sim *s) {
   struct sph_particles *p = &s->p;
   const int nr = s->nranks, rs = record_size(p);
@@ -83,7 +91,9 @@ static void migrate(struct sph_sim *s) {
   int *sdisp = sph_calloc(nr + 1, sizeof(int)), *rdisp = sph_calloc(nr + 1, sizeof(int));
   int *dest = sph_malloc((p->n + 1) * sizeof(int));
   for (size_t i = 0; i < p->n; i++) {
-    int r = owner_of_column(s, grid_column_of(&s->grid, p->xr[0][i]));
+    int col, row;
+    cell_of(s, i, &col, &row);
+    const int r = decomposition_owner(&s->par.dec, col, row);
     dest[i] = r;
     if (r != s->rank) scount[r]++;
   }
@@ -118,12 +128,192 @@ static void migrate(struct sph_sim *s) {
   free(sbuf); free(rbuf); free(fill);
 }
 
+/* The cells of rank `from`'s rectangle that, shifted by wrap * ncx
+ * columns, lie in the ring of rank `to`'s rectangle, in `from`'s own
+ * columns: box = columns [0], [1), rows [2], [3). 0 if none. Both ends
+ * of a link compute it alike. */
+static int ring_box(const struct sph_sim *s, int from, int to, int wrap, int box[4]) {
+  const struct sph_grid *g = &s->grid;
+  int a[4], b[4];
+  decomposition_rect(&s->par.dec, from, a);
+  decomposition_rect(&s->par.dec, to, b);
+  if (from == to && wrap == 0) return 0;
+  const int sh = wrap * g->ncx;
+  const int c0 = a[0] + sh > b[0] - 1 ? a[0] + sh : b[0] - 1;
+  const int c1 = a[1] + sh < b[1] + 1 ? a[1] + sh : b[1] + 1;
+  const int rb0 = b[2] > 0 ? b[2] - 1 : 0, rb1 = b[3] < g->ncy ? b[3] + 1 : g->ncy;
+  const int r0 = a[2] > rb0 ? a[2] : rb0, r1 = a[3] < rb1 ? a[3] : rb1;
+  if (c0 >= c1 || r0 >= r1) return 0;
+  box[0] = c0 - sh;
+  box[1] = c1 - sh;
+  box[2] = r0;
+  box[3] = r1;
+  return 1;
+}
+
+static const struct sph_particles *sort_p; /* qsort has no context argument */
+static int by_gid(const void *a, const void *b) {
+  const int64_t x = sort_p->gid[*(const size_t *)a], y = sort_p->gid[*(const size_t *)b];
+  return (x > y) - (x < y);
+}
+static void sort_by_gid(const struct sph_particles *p, size_t *v, size_t n) {
+  sort_p = p;
+  qsort(v, n, sizeof *v, by_gid);
+}
+
+/* The wall particles of a list, in its order. */
+static void wall_list(const struct sph_particles *p, const size_t *v, size_t n, size_t **w,
+                      size_t *nw, size_t *cap) {
+  ensure_idx(w, cap, n + 1);
+  *nw = 0;
+  for (size_t k = 0; k < n; k++)
+    if (p->kind[v[k]] == sph_kind_wall) (*w)[(*nw)++] = v[k];
+}
+
+static struct sph_halo_link *add_link(struct sph_halo *h, int rank, int wrap) {
+  if (h->nlinks == h->cap_links) {
+    const int old = h->cap_links;
+    h->cap_links = old ? 2 * old : 8;
+    h->link = sph_realloc(h->link, (size_t)h->cap_links * sizeof *h->link);
+    memset(h->link + old, 0, (size_t)(h->cap_links - old) * sizeof *h->link);
+    h->req = sph_realloc(h->req, 2 * (size_t)h->cap_links * sizeof *h->req);
+  }
+  struct sph_halo_link *l = &h->link[h->nlinks++];
+  l->rank = rank;
+  l->wrap = wrap;
+  l->nsend = l->nrecv = 0;
+  return l;
+}
+
+static int find_link(const struct sph_halo *h, int rank, int wrap) {
+  for (int k = 0; k < h->nlinks; k++)
+    if (h->link[k].rank == rank && h->link[k].wrap == wrap) return k;
+  return -1;
+}
+
+/* The links of this rank and the particles it sends on each (its owned
+ * particles in the box, in gid order). A link exists where a box is
+ * non-empty in either direction; boxes are symmetric in their existence
+ * (a cell of A in B's ring means a cell of B in A's ring), so both ends
+ * list the same links. */
+static void find_links(struct sph_sim *s) {
+  struct sph_halo *h = &s->par.halo;
+  const struct sph_grid *g = &s->grid;
+  struct sph_particles *p = &s->p;
+  h->nlinks = 0;
+  const int wmax = g->periodic_x ? 1 : 0;
+  for (int r = 0; r < s->nranks; r++)
+    for (int w = -wmax; w <= wmax; w++) {
+      int box[4], rbox[4];
+      const int out = ring_box(s, s->rank, r, w, box);
+      const int in = ring_box(s, r, s->rank, w, rbox);
+      if (!out && !in) continue;
+      struct sph_halo_link *l = add_link(h, r, w);
+      if (!out) continue;
+      size_t n = 0;
+      for (int c = box[0]; c < box[1]; c++)
+        for (int y = box[2]; y < box[3]; y++) {
+          const int lc = grid_local_cell(g, c, y);
+          n += g->cell_start[lc + 1] - g->cell_start[lc];
+        }
+      ensure_idx(&l->send, &l->cap_send, n + 1);
+      for (int c = box[0]; c < box[1]; c++)
+        for (int y = box[2]; y < box[3]; y++) {
+          const int lc = grid_local_cell(g, c, y);
+          for (size_t i = g->cell_start[lc]; i < g->cell_start[lc + 1]; i++) l->send[l->nsend++] = i;
+        }
+      sort_by_gid(p, l->send, l->nsend);
+    }
+}
+
+/* Ghost records to and from every link; the received ones get their ring
+ * cell (their owner's cell shifted by the link's wrap). */
+static void exchange_ghosts(struct sph_sim *s) {
+  struct sph_halo *h = &s->par.halo;
+  struct sph_particles *p = &s->p;
+  const struct sph_grid *g = &s->grid;
+  const int rs = record_size(p), nl = h->nlinks;
+  int *scnt = sph_calloc((size_t)nl + 1, sizeof(int)), *rcnt = sph_calloc((size_t)nl + 1, sizeof(int));
+  int nreq = 0;
+  for (int k = 0; k < nl; k++) {
+    const struct sph_halo_link *l = &h->link[k];
+    scnt[k] = (int)l->nsend;
+    MPI_Irecv(&rcnt[k], 1, MPI_INT, l->rank, tag_count + l->wrap + 1, s->comm, &h->req[nreq++]);
+    MPI_Isend(&scnt[k], 1, MPI_INT, l->rank, tag_count + l->wrap + 1, s->comm, &h->req[nreq++]);
+  }
+  MPI_Waitall(nreq, h->req, MPI_STATUSES_IGNORE);
+  size_t *soff = sph_calloc((size_t)nl + 1, sizeof(size_t)), *roff = sph_calloc((size_t)nl + 1, sizeof(size_t));
+  for (int k = 0; k < nl; k++) {
+    soff[k + 1] = soff[k] + (size_t)scnt[k] * rs;
+    roff[k + 1] = roff[k] + (size_t)rcnt[k] * rs;
+  }
+  double *sbuf = sph_malloc((soff[nl] + 1) * sizeof(double));
+  double *rbuf = sph_malloc((roff[nl] + 1) * sizeof(double));
+  for (int k = 0; k < nl; k++)
+    for (int q = 0; q < scnt[k]; q++) pack_record(p, h->link[k].send[q], sbuf + soff[k] + (size_t)q * rs);
+  nreq = 0;
+  for (int k = 0; k < nl; k++) {
+    const struct sph_halo_link *l = &h->link[k];
+    MPI_Irecv(rbuf + roff[k], rcnt[k] * rs, MPI_DOUBLE, l->rank, tag_record + l->wrap + 1, s->comm,
+              &h->req[nreq++]);
+    MPI_Isend(sbuf + soff[k], scnt[k] * rs, MPI_DOUBLE, l->rank, tag_record + l->wrap + 1, s->comm,
+              &h->req[nreq++]);
+  }
+  MPI_Waitall(nreq, h->req, MPI_STATUSES_IGNORE);
+  for (int k = 0; k < nl; k++) {
+    const double shift = h->link[k].wrap * g->length[0];
+    for (int q = 0; q < rcnt[k]; q++) {
+      const size_t i = unpack_record(p, rbuf + roff[k] + (size_t)q * rs);
+      int col, row;
+      cell_of(s, i, &col, &row); /* the owner's cell, before the shift */
+      const int lc = grid_local_cell(g, col + h->link[k].wrap * g->ncx, row);
+      if (lc < g->ncells_owned)
+        sph_error("internal: ghost %lld from rank %d lands in cell (%d, %d), not in the ring",
+                  (long long)p->gid[i], h->link[k].rank, col, row);
+      p->owned[i] = 0;
+      p->x[0][i] += shift;
+      p->xr[0][i] += shift;
+      p->cell[i] = lc;
+    }
+  }
+  free(scnt); free(rcnt); free(soff); free(roff); free(sbuf); free(rbuf);
+}
+
+/* After the final sort: each link's received ghosts (those whose ring cell
+ * its rank owns under its wrap) in gid order, the send lists at their new
+ * indices, and the wall sub-lists. */
+static void index_links(struct sph_sim *s, const size_t *old_to_new) {
+  struct sph_halo *h = &s->par.halo;
+  struct sph_particles *p = &s->p;
+  const struct sph_grid *g = &s->grid;
+  for (int k = 0; k < h->nlinks; k++) {
+    struct sph_halo_link *l = &h->link[k];
+    for (size_t q = 0; q < l->nsend; q++) l->send[q] = old_to_new[l->send[q]];
+    l->nrecv = 0;
+  }
+  for (size_t i = p->n_owned; i < p->n; i++) {
+    int col, row;
+    grid_global_cell(g, p->cell[i], &col, &row);
+    const int wc = ((col % g->ncx) + g->ncx) % g->ncx, wrap = (col - wc) / g->ncx;
+    const int k = find_link(h, decomposition_owner(&s->par.dec, wc, row), wrap);
+    if (k < 0) sph_error("internal: ghost %lld has no link", (long long)p->gid[i]);
+    struct sph_halo_link *l = &h->link[k];
+    ensure_idx(&l->recv, &l->cap_recv, l->nrecv + 1);
+    l->recv[l->nrecv++] = i;
+  }
+  for (int k = 0; k < h->nlinks; k++) {
+    struct sph_halo_link *l = &h->link[k];
+    sort_by_gid(p, l->recv, l->nrecv);
+    wall_list(p, l->send, l->nsend, &l->send_w, &l->nsend_w, &l->cap_send_w);
+    wall_list(p, l->recv, l->nrecv, &l->recv_w, &l->nrecv_w, &l->cap_recv_w);
+  }
+}
+
 void halo_rebuild(struct sph_sim *s) { halo_rebuild_from(s, 0); }
 
 void halo_rebuild_from(struct sph_sim *s, int keep_reference) {
   struct sph_particles *p = &s->p;
   struct sph_grid *g = &s->grid;
-  struct sph_halo *h = &s->par.halo;
   /* 1. drop ghosts */
   size_t keep = 0;
   for (size_t i = 0; i < p->n; i++)
@@ -156,69 +346,16 @@ void halo_rebuild_from(struct sph_sim *s, int keep_reference) {
   grid_sort_particles(g, p);
   p->n_owned = p->n;
 
-  /* 5. ghosts: boundary columns to the neighbours */
-  const int ncy = g->ncy;
-  size_t col_first_b = g->cell_start[ncy], col_first_e = g->cell_start[2 * ncy];
-  size_t col_last_b = g->cell_start[(g->ncx_local - 2) * ncy];
-  size_t col_last_e = g->cell_start[(g->ncx_local - 1) * ncy];
-  h->nb_rank[0] = h->nb_rank[1] = -1;
-  h->shift[0] = h->shift[1] = 0.0;
-  if (g->col_lo > 0) h->nb_rank[0] = s->rank - 1;
-  else if (g->periodic_x) { h->nb_rank[0] = s->nranks - 1; h->shift[0] = -g->length[0]; }
-  if (g->col_hi < g->ncx) h->nb_rank[1] = s->rank + 1;
-  else if (g->periodic_x) { h->nb_rank[1] = 0; h->shift[1] = g->length[0]; }
-
-  const int rs = record_size(p);
-  size_t sb[2] = {col_first_b, col_last_b}, se[2] = {col_first_e, col_last_e};
-  int scnt[2] = {0, 0}, rcnt[2] = {0, 0};
-  MPI_Request req[8];
-  int nreq = 0;
-  for (int side = 0; side < 2; side++) {
-    if (h->nb_rank[side] < 0) continue;
-    scnt[side] = (int)(se[side] - sb[side]);
-    int tag = side == 0 ? tag_leftward : tag_rightward;
-    int rtag = side == 0 ? tag_rightward : tag_leftward;
-    MPI_Irecv(&rcnt[side], 1, MPI_INT, h->nb_rank[side], rtag + 10, s->comm, &req[nreq++]);
-    MPI_Isend(&scnt[side], 1, MPI_INT, h->nb_rank[side], tag + 10, s->comm, &req[nreq++]);
-  }
-  MPI_Waitall(nreq, req, MPI_STATUSES_IGNORE);
-  nreq = 0;
-  double *sbuf[2], *rbuf[2];
-  for (int side = 0; side < 2; side++) {
-    sbuf[side] = sph_malloc(((size_t)scnt[side] * rs + 1) * sizeof(double));
-    rbuf[side] = sph_malloc(((size_t)rcnt[side] * rs + 1) * sizeof(double));
-    for (int k = 0; k < scnt[side]; k++) pack_record(p, sb[side] + k, sbuf[side] + (size_t)k * rs);
-  }
-  for (int side = 0; side < 2; side++) {
-    if (h->nb_rank[side] < 0) continue;
-    int tag = side == 0 ? tag_leftward : tag_rightward;
-    int rtag = side == 0 ? tag_rightward : tag_leftward;
-    MPI_Irecv(rbuf[side], rcnt[side] * rs, MPI_DOUBLE, h->nb_rank[side], rtag, s->comm, &req[nreq++]);
-    MPI_Isend(sbuf[side], scnt[side] * rs, MPI_DOUBLE, h->nb_rank[side], tag, s->comm, &req[nreq++]);
-  }
-  MPI_Waitall(nreq, req, MPI_STATUSES_IGNORE);
-  for (int side = 0; side < 2; side++) {
-    int lc = side == 0 ? 0 : g->ncx_local - 1;
-    for (int k = 0; k < rcnt[side]; k++) {
-      size_t i = unpack_record(p, rbuf[side] + (size_t)k * rs);
-      p->owned[i] = 0;
-      p->x[0][i] += h->shift[side];
-      p->xr[0][i] += h->shift[side];
-      p->cell[i] = lc * ncy + grid_row_of(g, p->xr[1][i]);
-    }
-    free(sbuf[side]);
-    free(rbuf[side]);
-  }
-  /* 6. one sort for all: left ghosts, owned, right ghosts */
+  /* 5. ghosts: the owned cells in each neighbour's ring, to it */
+  find_links(s);
+  exchange_ghosts(s);
+  /* 6. one sort for all: owned (unmoved: they are sorted), then the ring */
+  const size_t n_before = p->n;
   grid_sort_particles(g, p);
-  h->send_begin[0] = g->cell_start[ncy];
-  h->send_end[0] = g->cell_start[2 * ncy];
-  h->send_begin[1] = g->cell_start[(g->ncx_local - 2) * ncy];
-  h->send_end[1] = g->cell_start[(g->ncx_local - 1) * ncy];
-  h->recv_begin[0] = 0;
-  h->recv_end[0] = g->cell_start[ncy];
-  h->recv_begin[1] = g->cell_start[(g->ncx_local - 1) * ncy];
-  h->recv_end[1] = g->cell_start[g->ncells];
+  size_t *old_to_new = sph_malloc((n_before + 1) * sizeof(size_t));
+  for (size_t i = 0; i < n_before; i++) old_to_new[g->scratch[i]] = i;
+  index_links(s, old_to_new);
+  free(old_to_new);
   s->rebuilds++;
   sph_rates_reserve(s);
   /* 7. the neighbour lists of the new order, valid while every particle is
@@ -255,68 +392,56 @@ static int field_list(int fields, const enum sph_field **list) {
   return fields == halo_state ? NFIELDS(state_fields) : NFIELDS(wall_fields);
 }
 
-static int pack_fields(const struct sph_particles *p, int fields, size_t b,
-                       size_t e, double *buf) {
-  const enum sph_field *list;
-  const int nf = field_list(fields, &list);
-  double *arr[SPH_MAX_FIELDS];
-  for (int f = 0; f < nf; f++) arr[f] = particles_field(p, list[f]);
-  int n = 0;
-  for (size_t i = b; i < e; i++) {
-    if (fields == halo_walls && p->kind[i] != sph_kind_wall) continue;
-    for (int f = 0; f < nf; f++) buf[n++] = arr[f][i];
-  }
-  return n;
-}
 
-/* shift: added to x of the state (periodic images). */
-static void unpack_fields(struct sph_particles *p, int fields, size_t b,
-                          size_t e, const double *buf, double shift) {
-  const enum sph_field *list;
-  const int nf = field_list(fields, &list);
-  double *arr[SPH_MAX_FIELDS];
-  for (int f = 0; f < nf; f++) arr[f] = particles_field(p, list[f]);
-  int n = 0;
-  for (size_t i = b; i < e; i++) {
-    if (fields == halo_walls && p->kind[i] != sph_kind_wall) continue;
-    for (int f = 0; f < nf; f++) arr[f][i] = buf[n++];
-    if (fields == halo_state) p->x[0][i] += shift;
-  }
-}
-
-/* Packs the boundary columns and posts the non-blocking sends and receives;
- * halo_wait completes them and unpacks into the halo columns. Between the
- * two, interior work proceeds. */
+/* Packs the listed particles' fields and posts the non-blocking sends and
+ * receives of every link; halo_wait completes them and unpacks into the
+ * ghosts. Between the two, interior work proceeds. */
 void halo_post(struct sph_sim *s, int fields) {
   struct sph_particles *p = &s->p;
   struct sph_halo *h = &s->par.halo;
   const enum sph_field *list;
-  const int per = field_list(fields, &list);
+  const int nf = field_list(fields, &list);
+  const int tag = fields == halo_state ? tag_state : tag_walls;
+  double *arr[SPH_MAX_FIELDS];
+  for (int f = 0; f < nf; f++) arr[f] = particles_field(p, list[f]);
   h->nreq = 0;
-  for (int side = 0; side < 2; side++) {
-    if (h->nb_rank[side] < 0) continue;
-    ensure(&h->sendbuf[side], &h->sendcap[side], (h->send_end[side] - h->send_begin[side]) * per + 1);
-    ensure(&h->recvbuf[side], &h->recvcap[side], (h->recv_end[side] - h->recv_begin[side]) * per + 1);
-    int slen = pack_fields(p, fields, h->send_begin[side], h->send_end[side], h->sendbuf[side]);
-    int tag = side == 0 ? tag_leftward : tag_rightward;
-    int rtag = side == 0 ? tag_rightward : tag_leftward;
-    MPI_Irecv(h->recvbuf[side], (int)h->recvcap[side], MPI_DOUBLE, h->nb_rank[side], rtag,
-              s->comm, &h->req[h->nreq++]);
-    MPI_Isend(h->sendbuf[side], slen, MPI_DOUBLE, h->nb_rank[side], tag, s->comm,
+  for (int k = 0; k < h->nlinks; k++) {
+    struct sph_halo_link *l = &h->link[k];
+    const size_t *sv = fields == halo_state ? l->send : l->send_w;
+    const size_t ns = fields == halo_state ? l->nsend : l->nsend_w;
+    const size_t nr = fields == halo_state ? l->nrecv : l->nrecv_w;
+    ensure(&l->sendbuf, &l->sendcap, ns * nf + 1);
+    ensure(&l->recvbuf, &l->recvcap, nr * nf + 1);
+    double *buf = l->sendbuf;
+    for (size_t q = 0; q < ns; q++)
+      for (int f = 0; f < nf; f++) *buf++ = arr[f][sv[q]];
+    MPI_Irecv(l->recvbuf, (int)(nr * nf), MPI_DOUBLE, l->rank, tag + l->wrap + 1, s->comm,
               &h->req[h->nreq++]);
-    h->bytes_sent += slen * sizeof(double);
+    MPI_Isend(l->sendbuf, (int)(ns * nf), MPI_DOUBLE, l->rank, tag + l->wrap + 1, s->comm,
+              &h->req[h->nreq++]);
+    h->bytes_sent += (double)(ns * nf * sizeof(double));
   }
 }
 
 static void halo_unpack(struct sph_sim *s, int fields) {
   struct sph_particles *p = &s->p;
   struct sph_halo *h = &s->par.halo;
-  h->nreq = 0;
-  for (int side = 0; side < 2; side++) {
-    if (h->nb_rank[side] < 0) continue;
-    unpack_fields(p, fields, h->recv_begin[side], h->recv_end[side], h->recvbuf[side],
-                  fields == halo_state ? h->shift[side] : 0.0);
+  const enum sph_field *list;
+  const int nf = field_list(fields, &list);
+  double *arr[SPH_MAX_FIELDS];
+  for (int f = 0; f < nf; f++) arr[f] = particles_field(p, list[f]);
+  for (int k = 0; k < h->nlinks; k++) {
+    const struct sph_halo_link *l = &h->link[k];
+    const size_t *rv = fields == halo_state ? l->recv : l->recv_w;
+    const size_t nr = fields == halo_state ? l->nrecv : l->nrecv_w;
+    const double shift = fields == halo_state ? l->wrap * s->grid.length[0] : 0.0;
+    const double *buf = l->recvbuf;
+    for (size_t q = 0; q < nr; q++) {
+      for (int f = 0; f < nf; f++) arr[f][rv[q]] = *buf++;
+      if (fields == halo_state) p->x[0][rv[q]] += shift;
+    }
   }
+  h->nreq = 0;
 }
 
 void halo_wait(struct sph_sim *s, int fields) {
@@ -338,10 +463,41 @@ void halo_exchange(struct sph_sim *s, int fields) {
   halo_wait(s, fields);
 }
 
-void halo_free(struct sph_halo *h) {
-  for (int side = 0; side < 2; side++) {
-    free(h->sendbuf[side]);
-    free(h->recvbuf[side]);
+void halo_exchange_values(struct sph_sim *s, double *val, int w) {
+  struct sph_halo *h = &s->par.halo;
+  const int nl = h->nlinks;
+  double **sb = sph_calloc((size_t)nl + 1, sizeof *sb), **rb = sph_calloc((size_t)nl + 1, sizeof *rb);
+  int nreq = 0;
+  for (int k = 0; k < nl; k++) {
+    const struct sph_halo_link *l = &h->link[k];
+    sb[k] = sph_malloc((l->nsend * w + 1) * sizeof(double));
+    rb[k] = sph_malloc((l->nrecv * w + 1) * sizeof(double));
+    for (size_t q = 0; q < l->nsend; q++)
+      memcpy(sb[k] + q * w, val + l->send[q] * w, (size_t)w * sizeof(double));
+    MPI_Irecv(rb[k], (int)(l->nrecv * w), MPI_DOUBLE, l->rank, tag_values + l->wrap + 1, s->comm,
+              &h->req[nreq++]);
+    MPI_Isend(sb[k], (int)(l->nsend * w), MPI_DOUBLE, l->rank, tag_values + l->wrap + 1, s->comm,
+              &h->req[nreq++]);
   }
+  MPI_Waitall(nreq, h->req, MPI_STATUSES_IGNORE);
+  for (int k = 0; k < nl; k++) {
+    const struct sph_halo_link *l = &h->link[k];
+    for (size_t q = 0; q < l->nrecv; q++)
+      memcpy(val + l->recv[q] * w, rb[k] + q * w, (size_t)w * sizeof(double));
+    free(sb[k]);
+    free(rb[k]);
+  }
+  free(sb);
+  free(rb);
+}
+
+void halo_free(struct sph_halo *h) {
+  for (int k = 0; k < h->cap_links; k++) {
+    struct sph_halo_link *l = &h->link[k];
+    free(l->send); free(l->recv); free(l->send_w); free(l->recv_w);
+    free(l->sendbuf); free(l->recvbuf);
+  }
+  free(h->link);
+  free(h->req);
   memset(h, 0, sizeof *h);
 }

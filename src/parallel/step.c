@@ -39,9 +39,10 @@ void step_init(struct sph_sim *s) {
   tk->maxima = sph_calloc((size_t)tk->cap, sizeof *tk->maxima);
   tk->bad = sph_calloc((size_t)tk->cap, sizeof *tk->bad);
   tk->block_s = sph_calloc((size_t)tk->cap, sizeof *tk->block_s);
-  const size_t ncell = ((size_t)s->grid.ncx + 2) * (size_t)s->grid.ncy;
-  tk->cell_cost = sph_calloc(2 * ncell + 1, sizeof *tk->cell_cost);
-  tk->cost_ncells = 0; /* no measurement yet */
+  /* any rectangle's owned cells, and the prefix sums beside them */
+  const size_t ncell = (size_t)s->grid.ncx * (size_t)s->grid.ncy;
+  tk->cell_cost = sph_calloc(2 * ncell + 2, sizeof *tk->cell_cost);
+  tk->cost_rect[1] = 0; /* no measurement yet */
   tk->nthreads = omp_get_max_threads();
   tk->busy = sph_calloc((size_t)tk->nthreads, sizeof *tk->busy);
   tk->trace_cap = (size_t)s->cfg.trace_steps * (3 * (size_t)tk->cap + 8);
@@ -169,9 +170,10 @@ static void block_finish(struct sph_sim *s, size_t b, size_t e, double t_new, do
 }
 
 /* Blocks are runs of owned cells in the grid's (column, row) order, each
- * more than a column (ncy + 1 cells) long: the neighbour walk reaches a
- * cell's 8 neighbours, at most ncy + 1 cells either way, so a block
- * touches only the blocks just before and after it, whatever its bounds.
+ * more than an owned column (nyo + 1 cells) long: the neighbour walk
+ * reaches a cell's 8 neighbours, at most nyo + 1 owned cells either way,
+ * so a block touches only the blocks just before and after it (and the
+ * ring's ghosts), whatever its bounds.
  * The bounds cut the owned cells into runs of about equal cost, the cost
  * of a cell measured (its particles times the measured seconds per
  * particle of the block it was in, smoothed over steps; the particle
@@ -182,7 +184,7 @@ static void block_finish(struct sph_sim *s, size_t b, size_t e, double t_new, do
  * order, by value (maxima) or by index (the first blow-up). */
 static int block_count(const struct sph_sim *s) {
   const struct sph_grid *g = &s->grid;
-  const int owned = g->ncells - 2 * g->ncy, most = owned / (g->ncy + 1);
+  const int most = g->ncells_owned / (g->nyo + 1);
   int nb = s->cfg.task_blocks > 0 ? s->cfg.task_blocks : 4 * omp_get_max_threads();
   if (nb > most) nb = most;
   if (nb > s->par.tasks.cap) nb = s->par.tasks.cap;
@@ -190,16 +192,27 @@ static int block_count(const struct sph_sim *s) {
 }
 
 static int cost_matches_grid(const struct sph_sim *s) {
-  const struct sph_tasks *tk = &s->par.tasks;
-  return tk->cost_ncells == s->grid.ncells && tk->cost_col_lo == s->grid.col_lo;
+  const int *r = s->par.tasks.cost_rect;
+  const struct sph_grid *g = &s->grid;
+  return r[0] == g->col_lo && r[1] == g->col_hi && r[2] == g->row_lo && r[3] == g->row_hi;
+}
+
+/* Block k reads ghosts: it has cells in the first or last owned column (the
+ * ring's columns beside them), or the rank has ring rows below or above
+ * (every block has cells in the bottom and top owned rows). */
+static int block_reads_ghosts(const struct sph_sim *s, int k) {
+  const struct sph_grid *g = &s->grid;
+  const int *c = s->par.tasks.cells;
+  return g->row_lo > 0 || g->row_hi < g->ncy || c[k] < g->nyo ||
+         c[k + 1] > g->ncells_owned - g->nyo;
 }
 
 static void block_bounds(struct sph_sim *s, int nb) {
   const struct sph_grid *g = &s->grid;
   struct sph_tasks *tk = &s->par.tasks;
-  const int lo = g->ncy, hi = g->ncells - g->ncy, len = g->ncy + 1;
+  const int lo = 0, hi = g->ncells_owned, len = g->nyo + 1;
   const int measured = cost_matches_grid(s);
-  double *cum = tk->cell_cost + g->ncells; /* cum[c - lo]: cost of [lo, c) */
+  double *cum = tk->cell_cost + hi; /* cum[c - lo]: cost of [lo, c) */
   cum[0] = 0.0;
   for (int c = lo; c < hi; c++)
     cum[c - lo + 1] = cum[c - lo] + (measured ? tk->cell_cost[c]
@@ -242,8 +255,10 @@ static void measure_cell_cost(struct sph_sim *s, int nb) {
       tk->cell_cost[c] = blend ? 0.5 * (tk->cell_cost[c] + now) : now;
     }
   }
-  tk->cost_ncells = g->ncells;
-  tk->cost_col_lo = g->col_lo;
+  tk->cost_rect[0] = g->col_lo;
+  tk->cost_rect[1] = g->col_hi;
+  tk->cost_rect[2] = g->row_lo;
+  tk->cost_rect[3] = g->row_hi;
 }
 
 /* The time of one task: its thread's busy time in its phase, its block's
@@ -288,11 +303,8 @@ static void prepare_block(struct sph_sim *s, int k) {
 /* The ghosts' pair data, once the wall halo has brought their walls'
  * extrapolated stresses. */
 static void prepare_ghosts(struct sph_sim *s) {
-  const struct sph_halo *h = &s->par.halo;
-  for (int side = 0; side < 2; side++) {
-    artificial_stress_compute(s, h->recv_begin[side], h->recv_end[side]);
-    sph_rates_prepare(s, h->recv_begin[side], h->recv_end[side]);
-  }
+  artificial_stress_compute(s, sim_owned_end(s), s->p.n);
+  sph_rates_prepare(s, sim_owned_end(s), s->p.n);
 }
 
 /* A halo in flight is progressed by a task that tests it (MPI_Testall)
@@ -350,11 +362,12 @@ static void update_block(struct sph_sim *s, int k, double t_new) {
 }
 
 /* The step's task graph. Block k's pair data (P[k]) need the state of the
- * particles it reaches, so the two edge blocks wait for the state halo;
- * its rates (R[k]) read the pair data of k-1, k and k+1, and the edge
- * blocks' rates also the ghosts' (the wall halo, posted once the edge
- * blocks' wall stresses are extrapolated); its update overwrites what the
- * rates of k-1 and k+1 read, so it waits for them. The interior blocks
+ * particles it reaches, so the blocks beside the ring (the two edge
+ * blocks; all of them where the rank has ring rows below or above) wait
+ * for the state halo; its rates (R[k]) read the pair data of k-1, k and
+ * k+1, and those blocks' rates also the ghosts' (the wall halo, posted
+ * once their wall stresses are extrapolated); its update overwrites what
+ * the rates of k-1 and k+1 read, so it waits for them. The interior blocks
  * compute while both halos are in flight. Each particle is computed by one
  * task with the same operations in the same order: results do not depend
  * on which thread ran which task, nor on the number of threads. */
@@ -363,6 +376,7 @@ static void step_graph(struct sph_sim *s, int nb, double t_new, int has_halo) {
   char *halos = s->par.tasks.tok + 2 * s->par.tasks.cap;
   char *state_in = &halos[0], *walls_in = &halos[1]; /* the halos have arrived */
   (void)R, (void)state_in, (void)walls_in; /* used in depend clauses only (GCC warns) */
+  const int rows = s->grid.row_lo > 0 || s->grid.row_hi < s->grid.ncy; /* ring rows */
   omp_event_handle_t ev_state, ev_walls;
   if (has_halo) {
 #pragma omp task detach(ev_state) depend(out : state_in[0])
@@ -371,7 +385,7 @@ static void step_graph(struct sph_sim *s, int nb, double t_new, int has_halo) {
     poll_halo(s, halo_state, ev_state, halo_polls);
   }
   for (int k = 0; k < nb; k++) {
-    if (has_halo && (k == 0 || k == nb - 1)) {
+    if (has_halo && block_reads_ghosts(s, k)) {
 #pragma omp task depend(in : state_in[0]) depend(out : P[k])
       prepare_block(s, k);
     } else {
@@ -382,15 +396,20 @@ static void step_graph(struct sph_sim *s, int nb, double t_new, int has_halo) {
   if (has_halo) {
 #pragma omp task detach(ev_walls) depend(out : walls_in[0])
     {}
+    if (rows) {
+#pragma omp task depend(iterator(j = 0 : nb), in : P[j]) firstprivate(ev_walls)
+      post_walls(s, ev_walls);
+    } else {
 #pragma omp task depend(in : P[0], P[nb - 1]) firstprivate(ev_walls)
-    post_walls(s, ev_walls);
+      post_walls(s, ev_walls);
+    }
   } else {
 #pragma omp task depend(in : P[0], P[nb - 1]) depend(out : walls_in[0])
-    prepare_ghosts(s); /* periodic images on one rank */
+    prepare_ghosts(s); /* none: no links */
   }
   for (int k = 0; k < nb; k++) {
     const int km = k > 0 ? k - 1 : k, kp = k + 1 < nb ? k + 1 : k;
-    if (k == 0 || k == nb - 1) {
+    if (block_reads_ghosts(s, k)) {
 #pragma omp task depend(in : P[km], P[k], P[kp], walls_in[0]) depend(out : R[k])
       rates_block(s, k);
     } else {
@@ -449,7 +468,7 @@ static void step_owned(struct sph_sim *s, int nb, double t_new, int has_halo) {
         flag_set(f_state, ep);
       }
       for (int k = k0; k < k1; k++) {
-        const int edge = k == 0 || k == nb - 1;
+        const int edge = block_reads_ghosts(s, k);
         if (edge != (pass == 1)) continue;
         if (edge) flag_wait(f_state, ep);
         prepare_block(s, k);
@@ -457,8 +476,8 @@ static void step_owned(struct sph_sim *s, int nb, double t_new, int has_halo) {
       }
     }
     if (t == 0 && has_halo) {
-      flag_wait(&f_p[0], ep);
-      flag_wait(&f_p[nb - 1], ep);
+      for (int k = 0; k < nb; k++)
+        if (block_reads_ghosts(s, k)) flag_wait(&f_p[k], ep);
       struct task_clock c = task_start();
       halo_post(s, halo_walls);
       task_stop(s, c, SPH_PHASE_HALO, -1, 1);
@@ -470,7 +489,7 @@ static void step_owned(struct sph_sim *s, int nb, double t_new, int has_halo) {
         flag_set(f_walls, ep);
       }
       for (int k = k0; k < k1; k++) {
-        const int edge = k == 0 || k == nb - 1;
+        const int edge = block_reads_ghosts(s, k);
         if (edge != (pass == 1)) continue;
         if (edge) flag_wait(f_walls, ep);
         if (k > 0) flag_wait(&f_p[k - 1], ep);
@@ -531,7 +550,7 @@ void step_advance(struct sph_sim *s) {
       bad[k] = SIZE_MAX;
     }
   } else {
-    const int has_halo = s->par.halo.nb_rank[0] >= 0 || s->par.halo.nb_rank[1] >= 0;
+    const int has_halo = s->par.halo.nlinks > 0;
     if (has_halo) halo_post(s, halo_state);
     t_halo += MPI_Wtime() - t0;
     block_bounds(s, nb);

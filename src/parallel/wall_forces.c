@@ -164,12 +164,13 @@ void wall_forces_compute(struct sph_sim *s, struct sph_diagnostics *d) {
     c.point[w][1] = o.pivot[1] + o.d[1];
   }
   const struct sph_nlist *nl = s->nlist.valid ? &s->nlist : NULL;
-  const int ncol = g->col_hi - g->col_lo, ncy = g->ncy;
+  const int ncol = g->nxo;
   double *local = sph_calloc((size_t)ncol * nq + 1, sizeof(double));
+  diagnostics_column_begin(s, local, nq);
 #pragma omp parallel for schedule(dynamic, 4)
   for (int col = 0; col < ncol; col++) {
     double *acc = local + (size_t)col * nq;
-    const size_t b = g->cell_start[(col + 1) * ncy], e = g->cell_start[(col + 2) * ncy];
+    const size_t b = grid_column_begin(g, col), e = grid_column_end(g, col);
     for (size_t i = b; i < e; i++) {
       if (p->kind[i] != sph_kind_soil) continue;
       const double ci = s->mat[p->material[i]].c_p;

@@ -1,6 +1,7 @@
 /* The table of process kinds (process/process.h): one line per kind, and
  * what every kind shares: the schedule, the surface, applying an action's
  * changes to the particle arrays and the ledger. */
+#include "sandsph/parallel/decomposition.h"
 #include "sandsph/process/process.h"
 
 #include <math.h>
@@ -129,8 +130,9 @@ static long apply(struct sph_sim *s, struct sph_process_state *st, const struct 
   const double dx = s->spacing;
   for (size_t k = 0; k < ch->nadd; k++) {
     const double x = ch->xy[2 * k], y = ch->xy[2 * k + 1];
-    const int col = grid_column_of(&s->grid, x);
-    if (col < s->grid.col_lo || col >= s->grid.col_hi) continue;
+    if (decomposition_owner(&s->par.dec, grid_column_of(&s->grid, x), grid_row_of(&s->grid, y)) !=
+        s->rank)
+      continue;
     size_t i = particles_append(p);
     p->gid[i] = l->next_gid + (int64_t)k; /* x then y: the same ids on any decomposition */
     p->kind[i] = sph_kind_soil;

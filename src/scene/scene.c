@@ -168,21 +168,33 @@ void scene_build(struct sph_sim *s, int *nerrors) {
         cand[i].y += oy;
       }
 
-  /* decomposition from the particle count per column */
-  int ncx = s->grid.ncx;
-  double *cost = sph_calloc(ncx, sizeof(double));
-  for (size_t i = 0; i < n; i++) cost[grid_column_of(&s->grid, cand[i].x)] += 1.0;
-  s->par.col_bounds = sph_malloc((s->nranks + 1) * sizeof(int));
-  decomposition_split(cost, ncx, s->nranks, s->par.col_bounds);
+  /* decomposition from the particle count per cell */
+  const int ncx = s->grid.ncx, ncy = s->grid.ncy;
+  double *cost = sph_calloc((size_t)ncx * ncy + 1, sizeof(double));
+  for (size_t i = 0; i < n; i++)
+    cost[(size_t)grid_column_of(&s->grid, cand[i].x) * ncy + grid_row_of(&s->grid, cand[i].y)] += 1.0;
+  char why[256];
+  const int py = decomposition_ranks_y(c->ranks_y, s->nranks, ncx, ncy, why, sizeof why);
+  if (!py) {
+    config_report(c, config_key_line(c, "parallel", "ranks_y"), "parallel", "ranks_y", "%s",
+                  why);
+    (*nerrors)++;
+    free(cost);
+    free(cand);
+    return;
+  }
+  decomposition_init(&s->par.dec, s->nranks, py);
+  decomposition_split(&s->par.dec, cost, ncx, ncy);
   free(cost);
-  grid_set_columns(&s->grid, s->par.col_bounds[s->rank], s->par.col_bounds[s->rank + 1]);
+  decomposition_apply(s);
 
   s->n_soil_global = (int64_t)nsoil;
   s->n_wall_global = (int64_t)(n - nsoil);
   struct sph_particles *p = &s->p;
   for (size_t i = 0; i < n; i++) {
-    int col = grid_column_of(&s->grid, cand[i].x);
-    if (col < s->grid.col_lo || col >= s->grid.col_hi) continue;
+    if (decomposition_owner(&s->par.dec, grid_column_of(&s->grid, cand[i].x),
+                            grid_row_of(&s->grid, cand[i].y)) != s->rank)
+      continue;
     size_t k = particles_append(p);
     p->gid[k] = (int64_t)i;
     p->kind[k] = (uint8_t)cand[i].kind;

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "sandsph/core/error.h"
+#include "sandsph/parallel/decomposition.h"
 #include "sandsph/parallel/halo.h"
 #include "sandsph/parallel/step.h"
 #include "sandsph/process/process.h"
@@ -80,7 +81,6 @@ void scene_free(struct sph_sim *s) {
   particles_free(&s->p);
   grid_free(&s->grid);
   halo_free(&s->par.halo);
-  free(s->par.col_bounds);
+  decomposition_free(&s->par.dec);
   step_free(s);
-  s->par.col_bounds = NULL;
 }

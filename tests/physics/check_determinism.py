@@ -1,7 +1,9 @@
 """Identical results on any decomposition: the same short scene (walls, a
 fast mobile wall, plastic yielding, particles migrating between ranks) on
-ranks x threads = 1x1, 1x2, 1x4, 2x1, 2x2, 2x3, 3x1, 4x1 (oversubscribed), and
-task blocks of any bounds (one block; 13 per rank, which cut cell columns) or
+ranks x threads = 1x1, 1x2, 1x4, 2x1, 2x2, 2x3, 3x1, 4x1 (oversubscribed), the
+ranks split along y too ([parallel] ranks_y: 2 ranks one above the other,
+2 x 2 ranks, 3 in a stack; each rank a rectangle of cells with up to 8
+neighbours), and task blocks of any bounds (one block; 13 per rank, which cut cell columns) or
 none (the passes in sequence, SANDSPH_NO_TASKS), and the owned-block engine
 ([parallel] engine = owned), must give
 bit-for-bit the same final particle state (every dataset of the snapshot,
@@ -68,6 +70,18 @@ for ranks, threads in layouts[1:]:
     if ranks > 1:
         rep.check(migrated > 0, "%dx%d: particles migrated between ranks (%d)" % (ranks, threads, migrated))
 
+# Ranks split along y as well as x (rectangles of cells, ghosts from the
+# ranks above, below and at the corners, column sums passed up the column).
+for ranks, threads, ry in ((2, 1, 2), (4, 2, 2), (3, 1, 3)):
+    d, migrated, _ = run(ranks, threads, ["parallel.ranks_y=%d" % ry])
+    snap = scenelib.load(scenelib.snapshots(d)[-1])
+    diff = [k for k in ref if k != "attrs" and not np.array_equal(ref[k], snap[k])]
+    same = open(scenelib.os.path.join(d, "series.csv")).read() == ref_series
+    rep.check(not diff and same and migrated > 0,
+              "%dx%d as %d x %d ranks (x by y): final state and series bit-identical to 1x1, "
+              "%d migrations%s" % (ranks, threads, ranks // ry, ry, migrated,
+                                   "" if not diff else " (differ: %s)" % ", ".join(diff)))
+
 # The task blocks' bounds and count change no bit, nor does running the
 # passes in sequence without tasks.
 for what, ranks, threads, sets, env in (
@@ -89,13 +103,13 @@ for what, ranks, threads, sets, env in (
 balance = ["parallel.balance_interval=100", "parallel.balance_trigger=0.002"]
 bref_dir, _, _ = run(1, 1, balance)
 bref = scenelib.load(scenelib.snapshots(bref_dir)[-1])
-for ranks, threads in ((3, 1), (4, 2)):
-    d, migrated, rebalances = run(ranks, threads, balance)
+for ranks, threads, ry in ((3, 1, 1), (4, 2, 1), (4, 2, 2)):
+    d, migrated, rebalances = run(ranks, threads, balance + ["parallel.ranks_y=%d" % ry])
     snap = scenelib.load(scenelib.snapshots(d)[-1])
     diff = [k for k in bref if k != "attrs" and not np.array_equal(bref[k], snap[k])]
     rep.check(rebalances > 0 and not diff,
-              "%dx%d with load balancing: %d re-splits, final state bit-identical to 1x1%s"
-              % (ranks, threads, rebalances, "" if not diff else " (differ: %s)" % ", ".join(diff)))
+              "%dx%d (%d along y) with load balancing: %d re-splits, final state bit-identical "
+              "to 1x1%s" % (ranks, threads, ry, rebalances, "" if not diff else " (differ: %s)" % ", ".join(diff)))
 
 # Optional terms on: Gray-Monaghan artificial stress, cubic spline, free-slip
 # walls, isotropic wall stress.
@@ -126,9 +140,11 @@ for name, sets in (("Wendland C2", []), ("cubic spline", ["kernel.type=cubic_spl
     for what, env in (("no neighbour lists", {"SANDSPH_NO_NLIST": "1"}),
                       ("no vector loop", {"SANDSPH_NO_SIMD": "1"}),
                       ("the portable lanes", {"SANDSPH_LANES": "portable"}),
-                      ("no neighbour lists, 2x2", {"SANDSPH_NO_NLIST": "1"})):
-        lay = (2, 2) if "2x2" in what else (1, 1)
-        d, _, _ = run(lay[0], lay[1], sets, env)
+                      ("no neighbour lists, 2x2", {"SANDSPH_NO_NLIST": "1"}),
+                      ("no neighbour lists, 2x1 split along y", {"SANDSPH_NO_NLIST": "1"})):
+        lay = (2, 2) if "2x2" in what else (2, 1) if "2x1" in what else (1, 1)
+        ysplit = ["parallel.ranks_y=2"] if "along y" in what else []
+        d, _, _ = run(lay[0], lay[1], sets + ysplit, env)
         diff = same_as(fast, d)
         same = open(scenelib.os.path.join(d, "series.csv")).read() == fast_series
         rep.check(not diff and same, "%s, %s: bit-identical to the fast paths%s" % (

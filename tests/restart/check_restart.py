@@ -73,6 +73,8 @@ r = sandsph(["--output", d, "--force", "--set", "checkpoint.every_steps=700"] + 
 ck = sorted(os.listdir(os.path.join(d, "checkpoints")))
 rep.check(r.returncode == -signal.SIGKILL and any(n.endswith(".tmp") for n in ck),
           "A: killed while writing checkpoint 2 (exit %d), left %s" % (r.returncode, ck))
+d_y = d + "-y"
+shutil.copytree(d, d_y)
 r = sandsph(["--restart", d, "--set", "checkpoint.every_steps=700"] + COMMON)
 print(r.stdout)
 ok = r.returncode == 0 and "ckpt_0000000700.h5" in r.stdout
@@ -80,6 +82,14 @@ diff = same(ref_state, final_state(d)) if ok else ["(restart failed)"]
 rep.check(ok and not diff, "A: restarted from the previous checkpoint (step 700) and ended "
           "bit-identical to the uninterrupted run%s" % ("" if not diff else ": " + ", ".join(diff)))
 rep.check(open(os.path.join(d, "series.csv")).read() == ref_series, "A: series.csv identical")
+# A2: the same checkpoint resumed on 2 ranks one above the other (the
+# decomposition split along y, [parallel] ranks_y = 2)
+r = sandsph(["--restart", d_y, "--set", "checkpoint.every_steps=700",
+             "--set", "parallel.ranks_y=2"] + COMMON, ranks=2)
+ok = r.returncode == 0 and "ckpt_0000000700.h5" in r.stdout
+diff = same(ref_state, final_state(d_y)) if ok else ["(restart failed)"]
+rep.check(ok and not diff, "A2: resumed on 2 ranks split along y, bit-identical to the "
+          "uninterrupted 1-rank run%s" % ("" if not diff else ": " + ", ".join(diff)))
 
 # B: SIGTERM on 1 rank, restart on 2 ranks
 d = tempfile.mkdtemp(prefix="sandsph-term-")

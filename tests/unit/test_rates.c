@@ -49,7 +49,7 @@ static void setup(struct sph_sim *s, int kernel) {
   s->stage = sph_stage_push;
   const double domain[4] = {0, L, 0, H};
   grid_init(&s->grid, domain, s->kern.support + s->skin, 0);
-  grid_set_columns(&s->grid, 0, s->grid.ncx);
+  grid_set_rect(&s->grid, 0, s->grid.ncx, 0, s->grid.ncy);
   particles_init(&s->p);
   struct sph_particles *p = &s->p;
   lcg = 777ULL;
@@ -73,8 +73,8 @@ static void setup(struct sph_sim *s, int kernel) {
       p->v[0][i] = wall ? 0.0 : 0.05 * uni();
       p->v[1][i] = wall ? 0.0 : 0.05 * uni();
       for (int q = 0; q < 4; q++) p->sig[q][i] = -300 * (1 + uni());
-      const size_t c = (size_t)grid_column_of(&s->grid, p->xr[0][i]) + 1;
-      p->cell[i] = (int32_t)(c * s->grid.ncy + grid_row_of(&s->grid, p->xr[1][i]));
+      p->cell[i] = (int32_t)grid_local_cell(&s->grid, grid_column_of(&s->grid, p->xr[0][i]),
+                                            grid_row_of(&s->grid, p->xr[1][i]));
     }
   grid_sort_particles(&s->grid, p);
   p->n_owned = p->n;

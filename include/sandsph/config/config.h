@@ -185,6 +185,7 @@ struct sph_config {
   double balance_trigger;      /* re-split when max/mean cost - 1 exceeds it */
   long balance_interval;       /* steps between imbalance checks (0 = never) */
   int task_blocks;             /* OpenMP task blocks per rank (0 = auto) */
+  int ranks_y;                 /* ranks along y of the decomposition (0 = auto) */
   int engine;                  /* enum sph_engine: how a rank's threads run the step */
   int trace_steps;             /* push steps whose tasks are traced (0 = off) */
 

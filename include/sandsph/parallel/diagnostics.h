@@ -37,10 +37,15 @@ struct sph_diagnostics {
   double mass_initial, mass_added, mass_removed; /* kg/m of soil */
 };
 
-/* tot[0..nq) = the sums over every cell column of the rank-local
- * local[column * nq + q] (the owned columns, in order), added on rank 0 in
- * global column order and broadcast: the same bits on any decomposition.
- * Collective. */
+/* Sums per cell column, the same bits on any decomposition: each column's
+ * running sums go up the column in (cell, gid) order. column_begin fills
+ * local[lc * nq + q] (the owned columns lc, in order) with the running sums
+ * of the rows below the rank's (from the rank below; 0 at the bottom of the
+ * domain); the caller adds its owned particles column by column; then
+ * column_sum passes them to the rank above, or, at the top of the domain,
+ * sets tot[0..nq) to their sum over every column, added on rank 0 in
+ * global column order and broadcast. Both collective. */
+void diagnostics_column_begin(const struct sph_sim *s, double *local, int nq);
 void diagnostics_column_sum(const struct sph_sim *s, const double *local, int nq, double *tot);
 /* Global measures, reduced deterministically (identical on all ranks). */
 void diagnostics_compute(struct sph_sim *s, struct sph_diagnostics *d);

@@ -1,5 +1,5 @@
-/* Ghost particles and migration: a rank owns a slab of cell columns and
- * keeps one halo column each side. */
+/* Ghost particles and migration: a rank owns a rectangle of cells and
+ * keeps the ring of cells around it as ghosts. */
 #ifndef SANDSPH_PARALLEL_HALO_H
 #define SANDSPH_PARALLEL_HALO_H
 
@@ -20,6 +20,9 @@ void halo_post(struct sph_sim *s, int fields);
 void halo_wait(struct sph_sim *s, int fields);
 /* halo_wait if the messages have arrived (MPI_Testall): 1 when done. */
 int halo_test(struct sph_sim *s, int fields);
+/* Fills the ghosts' entries of a per-particle array val (w doubles per
+ * particle) from their owners. Collective over the neighbours. */
+void halo_exchange_values(struct sph_sim *s, double *val, int w);
 void halo_free(struct sph_halo *h);
 
 #endif

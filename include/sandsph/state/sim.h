@@ -46,17 +46,37 @@ struct sph_material {
   double c_p;           /* P-wave speed sqrt((K + 4G/3)/rho0) */
 };
 
-/* Halo bookkeeping: one slot per side (0 = left, 1 = right). */
+/* One neighbour of the halo: a rank (this one too, for a periodic image)
+ * and the wrap under which its cells appear in this rank's ring (x of its
+ * particles + wrap * domain length). Both sides list the particles they
+ * exchange in gid order, so a per-step message is a pack and an unpack by
+ * index; the wall lists are the wall particles of those. */
+struct sph_halo_link {
+  int rank, wrap;
+  size_t *send, *recv;           /* owned particles sent / ghosts received */
+  size_t nsend, nrecv, cap_send, cap_recv;
+  size_t *send_w, *recv_w;       /* their wall particles */
+  size_t nsend_w, nrecv_w, cap_send_w, cap_recv_w;
+  double *sendbuf, *recvbuf;
+  size_t sendcap, recvcap;
+};
+
+/* Halo bookkeeping: the links of the rank's ring of ghost cells. */
 struct sph_halo {
-  int nb_rank[2];       /* neighbour rank or -1 */
-  double shift[2];      /* added to received x (periodic images) */
-  size_t send_begin[2], send_end[2]; /* owned boundary column ranges */
-  size_t recv_begin[2], recv_end[2]; /* halo column ranges */
-  double *sendbuf[2], *recvbuf[2];
-  size_t sendcap[2], recvcap[2];
-  MPI_Request req[4];
+  int nlinks, cap_links;
+  struct sph_halo_link *link;
+  MPI_Request *req;     /* 2 per link */
   int nreq;
   double bytes_sent;    /* statistics */
+};
+
+/* Which rank owns which cells: px slabs of whole cell columns along x
+ * (bounds xb), each cut into py runs of rows (bounds yb per slab), both at
+ * equal cost (parallel/decomposition.c); rank = ix * py + iy. */
+struct sph_decomposition {
+  int px, py;
+  int *xb;              /* px + 1 column bounds */
+  int *yb;              /* px * (py + 1): slab ix's rows [yb[ix*(py+1)+iy], ...+1) */
 };
 
 struct sph_integrator;
@@ -115,7 +135,8 @@ struct sph_tasks {
   size_t *bad;              /* per block: first particle that blew up, or SIZE_MAX */
   double *block_s;          /* per block: measured seconds of its tasks this step */
   double *cell_cost;        /* per local cell: smoothed measured seconds */
-  int cost_col_lo, cost_ncells; /* the grid the costs belong to */
+  int cost_rect[4];         /* the owned rectangle the costs belong to (col_lo, col_hi,
+                             * row_lo, row_hi; col_hi = 0: none yet) */
   int nthreads;             /* rows of busy */
   double (*busy)[8];        /* per thread: seconds per phase, [SPH_PHASE_N] = in the graph */
   struct sph_task_event *trace; /* [parallel] trace_steps: the events of those steps */
@@ -126,9 +147,9 @@ struct sph_tasks {
  * domain, the halos, the thread blocks of the step (parallel/). */
 struct sph_runtime {
   struct sph_halo halo;
-  int *col_bounds;      /* nranks + 1: rank r owns columns [b[r], b[r+1]) */
+  struct sph_decomposition dec; /* who owns which cells */
   long migrated;        /* particles moved to another rank (this rank received) */
-  long rebalances;      /* times the column split was redone */
+  long rebalances;      /* times the split was redone */
   double imbalance;     /* last measured max/mean cost - 1 */
   int balance_due;      /* a load-balance check waits for the next rebuild */
   int mpi_thread_level; /* MPI_Init_thread provided level */
@@ -238,10 +259,10 @@ struct sph_sim {
 
 /* Owned particle range (owned particles are contiguous after a rebuild). */
 static inline size_t sim_owned_begin(const struct sph_sim *s) {
-  return s->grid.cell_start[s->grid.ncy];
+  return s->grid.cell_start[0];
 }
 static inline size_t sim_owned_end(const struct sph_sim *s) {
-  return s->grid.cell_start[s->grid.ncells - s->grid.ncy];
+  return s->grid.cell_start[s->grid.ncells_owned];
 }
 
 /* Gravity at push time t: [gravity] tilt, turned by tilt_rate. */

@@ -8,34 +8,9 @@
 
 
 /* ---- ghost copies of per-particle values -------------------------------- */
-/* Fills the halo columns of val (width w per particle) from the owners,
- * over the same send/receive ranges as halo_exchange (both sides hold
- * those particles in the same (cell, gid) order). */
+/* The ghosts' entries of val (width w per particle) from their owners. */
 void implicit_ghost_values(struct sph_sim *s, double *val, int w) {
-  struct sph_halo *h = &s->par.halo;
-  enum { tag_left = 301, tag_right = 302 };
-  MPI_Request req[4];
-  int nreq = 0;
-  double *sb[2] = {NULL, NULL}, *rb[2] = {NULL, NULL};
-  for (int side = 0; side < 2; side++) {
-    if (h->nb_rank[side] < 0) continue;
-    size_t ns = h->send_end[side] - h->send_begin[side];
-    size_t nr = h->recv_end[side] - h->recv_begin[side];
-    sb[side] = sph_malloc((ns * w + 1) * sizeof(double));
-    rb[side] = sph_malloc((nr * w + 1) * sizeof(double));
-    memcpy(sb[side], val + h->send_begin[side] * w, ns * w * sizeof(double));
-    int tag = side == 0 ? tag_left : tag_right, rtag = side == 0 ? tag_right : tag_left;
-    MPI_Irecv(rb[side], (int)(nr * w), MPI_DOUBLE, h->nb_rank[side], rtag, s->comm, &req[nreq++]);
-    MPI_Isend(sb[side], (int)(ns * w), MPI_DOUBLE, h->nb_rank[side], tag, s->comm, &req[nreq++]);
-  }
-  MPI_Waitall(nreq, req, MPI_STATUSES_IGNORE);
-  for (int side = 0; side < 2; side++) {
-    if (h->nb_rank[side] < 0) continue;
-    size_t nr = h->recv_end[side] - h->recv_begin[side];
-    memcpy(val + h->recv_begin[side] * w, rb[side], nr * w * sizeof(double));
-    free(sb[side]);
-    free(rb[side]);
-  }
+  halo_exchange_values(s, val, w);
 }
 
 void implicit_number_unknowns(struct sph_sim *s, struct implicit_system *sys) {

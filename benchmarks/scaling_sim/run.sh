@@ -10,8 +10,9 @@
 # per-rank CSV and log under DIR/raw/. --quick: validation 3 repeats, strong
 # scaling of the 0.3 mm box to 256 ranks, weak scaling to 256 ranks, each
 # simulated point 3 times but weak 256 once (<= 15 min here); the full study: validation 5
-# repeats, 0.3 mm and 0.15 mm to 1024 ranks (capped at the cell-column
-# count), weak scaling to 1024. A simulated point is the least of its
+# repeats, 0.3 mm and 0.15 mm to 1024 ranks (past half the cell columns
+# the ranks split along y as well: [parallel] ranks_y = 0), weak scaling to
+# 1024. A simulated point is the least of its
 # repeats: SMPI times each burst in thread CPU time, which the other jobs
 # on this machine's two (hyper)threads inflate, never deflate.
 set -euo pipefail
@@ -91,18 +92,14 @@ done
 
 echo "== strong scaling: cluster 64 x 16"
 for sp in $SPACINGS; do
-  cols=""
   for n in 1 2 4 8 16 32 64 128 256 512 1024; do
     [ $n -le $MAXR ] || break
-    if [ -n "$cols" ] && [ $n -gt "$cols" ]; then
-      echo "strong $sp: $n ranks > $cols cell columns: the 1-D slabs cap the rank count" \
-        | tee "$OUT/raw/strong_${sp}_capped.txt"
-      break
-    fi
-    for k in $(seq 1 $SREPEATS); do
+    # past half the cell columns the ranks split along y too ([parallel] ranks_y = 0: auto)
+    reps=$SREPEATS
+    [ $n -ge 512 ] && reps=1 # every rank builds the global scene: minutes per run
+    for k in $(seq 1 $reps); do
       sim "strong_${sp}_n${n}_k$k" cluster_64x16 $n "$STRONG" --set particles.spacing=$sp
     done
-    cols=$(sed -n 2p "$OUT/raw/strong_${sp}_n${n}_k1.csv" | cut -d, -f13)
   done
 done
 

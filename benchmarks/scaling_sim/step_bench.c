@@ -12,7 +12,7 @@
  * the step timers, then times M steps (default 10) between two barriers.
  * Rank 0 writes one CSV row per rank (stdout, or FILE):
  *   rank,ranks,threads,particles,s_per_step,compute,halo,rebuild,steps,rebuilds,cpu_s_per_step,
- *   setup_s,columns,rebuild_call_s
+ *   setup_s,columns,rebuild_call_s,ranks_y
  * particles: the rank's owned ones after the timed steps; s_per_step: the
  * rank's MPI_Wtime between the barriers / M; compute, halo, rebuild: the
  * step's phase timers (s->timers) per step; cpu_s_per_step: the process's
@@ -20,7 +20,8 @@
  * times its bursts in CPU time, compares with). Under SMPI MPI_Wtime and
  * clock_gettime are the simulated clock. setup_s: the rank's time in
  * scene_setup (every rank builds the global scene and keeps its columns);
- * columns: the cell columns of the domain (the 1-D slabs cap the ranks);
+ * columns: the cell columns of the domain; ranks_y: the ranks along y of
+ * the decomposition ([parallel] ranks_y, or its automatic choice);
  * rebuild_call_s: one neighbour rebuild (halo_rebuild: migration, sort,
  * lists) called after the timed steps, between barriers, as the step calls
  * it when the particles have moved half the skin (every ~300 steps in a
@@ -155,12 +156,12 @@ int main(int argc, char **argv) {
       rc = 1;
     } else {
       fprintf(f, "rank,ranks,threads,particles,s_per_step,compute,halo,rebuild,steps,rebuilds,"
-                 "cpu_s_per_step,setup_s,columns,rebuild_call_s\n");
+                 "cpu_s_per_step,setup_s,columns,rebuild_call_s,ranks_y\n");
       for (int r = 0; r < s->nranks; r++) {
         const double *v = all + (size_t)r * NCOL;
-        fprintf(f, "%d,%d,%d,%.0f,%.9e,%.9e,%.9e,%.9e,%.0f,%.0f,%.9e,%.6e,%d,%.6e\n", r,
+        fprintf(f, "%d,%d,%d,%.0f,%.9e,%.9e,%.9e,%.9e,%.0f,%.0f,%.9e,%.6e,%d,%.6e,%d\n", r,
                 s->nranks, nthreads, v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8],
-                s->grid.ncx, v[9]);
+                s->grid.ncx, v[9], s->par.dec.py);
       }
       if (f != stdout) fclose(f);
     }

@@ -44,6 +44,7 @@ def load(path):
         "rebuild_call_s": max(r["rebuild_call_s"] for r in rows),
         "setup_s": max(r["setup_s"] for r in rows),
         "columns": int(rows[0]["columns"]),
+        "ranks_y": int(rows[0].get("ranks_y", 1)),
         "imbalance": max(comp) / (sum(comp) / n),
     }
 
@@ -69,7 +70,7 @@ def write(path, rows, cols):
 
 
 PHASES = ["compute_max", "compute_mean", "halo_max", "halo_mean", "imbalance", "rebuild_in_step",
-          "rebuild_call_s", "s_per_step_amortized", "efficiency_amortized", "setup_s", "columns"]
+          "rebuild_call_s", "s_per_step_amortized", "efficiency_amortized", "setup_s", "columns", "ranks_y"]
 
 
 def scaling(runs, weak):

@@ -44,6 +44,7 @@ void step_init(struct sph_sim *s) {
   tk->cell_cost = sph_calloc(2 * ncell + 2, sizeof *tk->cell_cost);
   tk->cost_rect[1] = 0; /* no measurement yet */
   tk->nthreads = omp_get_max_threads();
+  tk->no_tasks_env = getenv("SANDSPH_NO_TASKS") != NULL; /* read once, not every step */
   tk->busy = sph_calloc((size_t)tk->nthreads, sizeof *tk->busy);
   tk->trace_cap = (size_t)s->cfg.trace_steps * (3 * (size_t)tk->cap + 8);
   tk->trace = tk->trace_cap ? sph_calloc(tk->trace_cap, sizeof *tk->trace) : NULL;
@@ -509,7 +510,7 @@ static void step_owned(struct sph_sim *s, int nb, double t_new, int has_halo) {
 
 static int tasks_allowed(const struct sph_sim *s) {
   return s->par.mpi_thread_level >= MPI_THREAD_SERIALIZED ||
-         (omp_get_max_threads() == 1 && !getenv("SANDSPH_NO_TASKS"));
+         (omp_get_max_threads() == 1 && !s->par.tasks.no_tasks_env);
 }
 
 int step_uses_team(const struct sph_sim *s) {

@@ -138,6 +138,7 @@ struct sph_tasks {
   int cost_rect[4];         /* the owned rectangle the costs belong to (col_lo, col_hi,
                              * row_lo, row_hi; col_hi = 0: none yet) */
   int nthreads;             /* rows of busy */
+  int no_tasks_env;         /* SANDSPH_NO_TASKS was set (the passes in sequence) */
   double (*busy)[8];        /* per thread: seconds per phase, [SPH_PHASE_N] = in the graph */
   struct sph_task_event *trace; /* [parallel] trace_steps: the events of those steps */
   size_t trace_n, trace_cap;

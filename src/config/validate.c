@@ -383,11 +383,11 @@ void cfg_load_check_consistency(struct load_state *st) {
     const struct constitutive_model *mod = constitutive_model(m->model);
     struct constitutive_input in;
     struct constitutive_params par;
-    double K = 0, G = 0;
+    struct constitutive_moduli el;
     config_constitutive_input(m, &in);
     mod->init(&par, &in);
-    mod->moduli(&par, &K, &G);
-    const double M = K + 4.0 * G / 3.0;
+    mod->moduli(&par, &el);
+    const double M = el.K + 4.0 * el.G / 3.0;
     if (m->density > 0 && M > 0) {
       cp_min = fmin(cp_min, sqrt(M / m->density));
       cp_max = fmax(cp_max, sqrt(M / m->density));

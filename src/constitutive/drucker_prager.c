@@ -22,6 +22,7 @@
 #include "sandsph/core/error.h"
 #include "sandsph/core/simd.h"
 #include "sandsph/constitutive/model.h"
+#include "drucker_prager_internal.h"
 
 static const double deg = M_PI / 180.0;
 
@@ -36,8 +37,9 @@ void dp_params_from_mohr_coulomb(struct dp_params *p, double young,
       !(dilation_deg >= 0.0 && dilation_deg < 90.0) || !(cohesion >= 0.0))
     sph_error("Mohr-Coulomb parameters out of range: phi = %g deg, "
               "psi = %g deg, c = %g Pa", friction_deg, dilation_deg, cohesion);
-  p->K = young / (3.0 * (1.0 - 2.0 * poisson));
-  p->G = young / (2.0 * (1.0 + poisson));
+  const struct constitutive_moduli el = constitutive_isotropic(young, poisson);
+  p->K = el.K;
+  p->G = el.G;
   const double phi = friction_deg * deg, psi = dilation_deg * deg;
   const double s6 = sqrt(6.0);
   if (match == sph_dp_plane_strain) {
@@ -78,141 +80,63 @@ double dp_yield(const struct dp_params *p, const double sig[6]) {
   return ns + p->alpha_phi * pm - p->k;
 }
 
+/* The return, written once over lanes (drucker_prager_lanes.h): its
+ * instance at W = 1 is dp_update, the reference; at W = 8 the model's
+ * update8, the portable variant here, the avx2 and avx512 ones in
+ * drucker_prager_<isa>.c (the integrator's variant picks its own). */
+#define DPL_W 1
+#define DPL_SFX one
+#include "drucker_prager_lanes.h"
+#undef DPL_W
+#undef DPL_SFX
+
 int dp_update(const struct dp_params *p, double sig[6], const double deps[6],
               double *deps_p_norm) {
-  const double K = p->K, G2 = 2.0 * p->G;
-  /* Elastic trial: p_tr and s_tr directly (deviator of deps is separate). */
-  const double tr = deps[0] + deps[1] + deps[2];
-  const double em = tr * (1.0 / 3.0);
-  const double pt = (sig[0] + sig[1] + sig[2]) * (1.0 / 3.0) + K * tr;
-  double s[6];
-  {
-    const double pn = (sig[0] + sig[1] + sig[2]) * (1.0 / 3.0);
-    for (int i = 0; i < 3; i++) s[i] = sig[i] - pn + G2 * (deps[i] - em);
-    for (int i = 3; i < 6; i++) s[i] = sig[i] + G2 * deps[i];
-  }
-  const double ns2 = s[0] * s[0] + s[1] * s[1] + s[2] * s[2] +
-                     2.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]);
-  const double ns = sqrt(ns2);
-  const double ft = ns + p->alpha_phi * pt - p->k;
-
-  if (ft <= 0.0) {
-    for (int i = 0; i < 3; i++) sig[i] = s[i] + pt;
-    for (int i = 3; i < 6; i++) sig[i] = s[i];
-    *deps_p_norm = 0.0;
-    return dp_elastic;
-  }
-
-  const double dg = ft / (G2 + K * p->alpha_phi * p->alpha_psi);
-  const double ds = G2 * dg; /* ||s_tr|| - ||s|| on the cone */
-  if (ds <= ns || !(p->alpha_phi > 0.0)) {
-    const double scale = 1.0 - ds / ns;
-    const double pc = pt - K * p->alpha_psi * dg;
-    for (int i = 0; i < 3; i++) sig[i] = s[i] * scale + pc;
-    for (int i = 3; i < 6; i++) sig[i] = s[i] * scale;
-    *deps_p_norm = dg * sqrt(1.0 + p->alpha_psi * p->alpha_psi * (1.0 / 3.0));
-    return dp_cone;
-  }
-
-  /* Apex: all of s_tr and p_tr - p_apex are plastic. */
-  const double pa = p->k / p->alpha_phi;
-  const double dv = pt - pa;
-  sig[0] = sig[1] = sig[2] = pa;
-  sig[3] = sig[4] = sig[5] = 0.0;
-  *deps_p_norm = sqrt(ns2 / (G2 * G2) + dv * dv / (3.0 * K * K));
-  return dp_apex;
+  return dp_return_one(p, sig, deps, deps_p_norm, 1);
 }
 
-#if SPH_HAVE_AVX512
-/* dp_update of 8 particles, one per lane: every lane takes the elastic,
- * the cone and the apex results computed with dp_update's operations and
- * keeps the one dp_update's tests pick. */
-static SPH_AVX512 void dp_update8(const struct constitutive_params *par, double sig[6][8],
-                                  const double deps[6][8], const double eps_p[8], double dep[8],
-                                  unsigned lanes) {
-  (void)eps_p; /* no state: perfect plasticity */
-  const struct dp_params *p = (const struct dp_params *)par->v;
-  const __mmask8 lm = (__mmask8)lanes;
-  const double K = p->K, G2 = 2.0 * p->G;
-  __m512d sg[6], de[6];
-  for (int q = 0; q < 6; q++) {
-    sg[q] = _mm512_loadu_pd(sig[q]);
-    de[q] = _mm512_loadu_pd(deps[q]);
-  }
-  const __m512d third = _mm512_set1_pd(1.0 / 3.0), vK = _mm512_set1_pd(K);
-  const __m512d vG2 = _mm512_set1_pd(G2);
-  const __m512d tr = de[0] + de[1] + de[2];
-  const __m512d em = tr * third;
-  const __m512d pn = (sg[0] + sg[1] + sg[2]) * third;
-  const __m512d pt = pn + vK * tr;
-  __m512d sd[6];
-  for (int i = 0; i < 3; i++) sd[i] = sg[i] - pn + vG2 * (de[i] - em);
-  for (int i = 3; i < 6; i++) sd[i] = sg[i] + vG2 * de[i];
-  const __m512d ns2 = sd[0] * sd[0] + sd[1] * sd[1] + sd[2] * sd[2] +
-                      _mm512_set1_pd(2.0) * (sd[3] * sd[3] + sd[4] * sd[4] + sd[5] * sd[5]);
-  const __m512d ns = _mm512_sqrt_pd(ns2);
-  const __m512d ft = ns + _mm512_set1_pd(p->alpha_phi) * pt - _mm512_set1_pd(p->k);
-  const __m512d zero = _mm512_setzero_pd();
-  const __mmask8 el = _mm512_cmp_pd_mask(ft, zero, _CMP_LE_OQ);
-  /* cone */
-  const __m512d dg = ft / _mm512_set1_pd(G2 + K * p->alpha_phi * p->alpha_psi);
-  const __m512d ds = vG2 * dg;
-  const __mmask8 cone =
-      (__mmask8)(~el & (!(p->alpha_phi > 0.0) ? 0xff : _mm512_cmp_pd_mask(ds, ns, _CMP_LE_OQ)));
-  const __mmask8 apex = (__mmask8)(~el & ~cone);
-  const __m512d scale = _mm512_set1_pd(1.0) - ds / ns;
-  const __m512d pc = pt - _mm512_set1_pd(K * p->alpha_psi) * dg;
-  const __m512d dep_cone = dg * _mm512_set1_pd(sqrt(1.0 + p->alpha_psi * p->alpha_psi * (1.0 / 3.0)));
-  /* apex */
-  __m512d pa = zero, dep_apex = zero;
-  if (apex & lm) {
-    const double pas = p->k / p->alpha_phi;
-    pa = _mm512_set1_pd(pas);
-    const __m512d dv = pt - pa;
-    dep_apex = _mm512_sqrt_pd(ns2 / _mm512_set1_pd(G2 * G2) + dv * dv / _mm512_set1_pd(3.0 * K * K));
-  }
-  for (int i = 0; i < 6; i++) {
-    __m512d e_i = sd[i], c_i = sd[i] * scale, a_i = zero;
-    if (i < 3) {
-      e_i = sd[i] + pt;
-      c_i = sd[i] * scale + pc;
-      a_i = pa;
-    }
-    __m512d r = _mm512_mask_blend_pd(el, c_i, e_i);
-    r = _mm512_mask_blend_pd(apex, r, a_i);
-    _mm512_mask_storeu_pd(sig[i], lm, r);
-  }
-  __m512d dp = _mm512_mask_blend_pd(el, dep_cone, zero);
-  dp = _mm512_mask_blend_pd(apex, dp, dep_apex);
-  _mm512_mask_storeu_pd(dep, lm, dp);
-}
-#endif
+#define DPL_W SPH_LANES
+#define DPL_SFX portable
+#include "drucker_prager_lanes.h"
+DP_UPDATE8(portable)
 
 /* ---- the constitutive_model entry -------------------------------------- */
 
-_Static_assert(sizeof(struct dp_params) <= sizeof(struct constitutive_params),
-               "dp_params must fit struct constitutive_params");
+/* The layout of constitutive_params.v: the cone first (update8 and
+ * dp_update read it there), then the elastic constants as given. */
+struct dp_model_params {
+  struct dp_params dp;
+  double young, poisson;
+};
+
+_Static_assert(sizeof(struct dp_model_params) <= sizeof(struct constitutive_params),
+               "dp_model_params must fit struct constitutive_params");
 
 static void dp_init(struct constitutive_params *par, const struct constitutive_input *in) {
-  dp_params_from_mohr_coulomb((struct dp_params *)par->v, in->young, in->poisson, in->friction,
-                              in->dilation, in->cohesion, in->dp_match);
+  struct dp_model_params *q = (struct dp_model_params *)par->v;
+  dp_params_from_mohr_coulomb(&q->dp, in->young, in->poisson, in->friction, in->dilation,
+                              in->cohesion, in->dp_match);
+  q->young = in->young;
+  q->poisson = in->poisson;
 }
 
-static void dp_moduli(const struct constitutive_params *par, double *K, double *G) {
-  const struct dp_params *p = (const struct dp_params *)par->v;
-  *K = p->K;
-  *G = p->G;
+static void dp_moduli(const struct constitutive_params *par, struct constitutive_moduli *el) {
+  const struct dp_model_params *q = (const struct dp_model_params *)par->v;
+  *el = (struct constitutive_moduli){.K = q->dp.K, .G = q->dp.G, .young = q->young,
+                                     .poisson = q->poisson};
 }
 
 static int dp_update_op(const struct constitutive_params *par, double sig[6], const double deps[6],
-                        double eps_p, double *deps_p_norm) {
-  (void)eps_p; /* no state: perfect plasticity */
+                        double *state, double *deps_p_norm) {
+  (void)state; /* no state: perfect plasticity */
   return dp_update((const struct dp_params *)par->v, sig, deps, deps_p_norm);
 }
 
 const struct constitutive_model constitutive_model_drucker_prager = {
     .name = "drucker_prager", .init = dp_init, .moduli = dp_moduli, .update = dp_update_op,
-#if SPH_HAVE_AVX512
-    .update8 = dp_update8,
+    .update8 = {[SPH_LANES_PORTABLE] = dp_update8_portable,
+#if SPH_HAVE_X86_LANES
+                [SPH_LANES_AVX2] = dp_update8_avx2, [SPH_LANES_AVX512] = dp_update8_avx512,
 #endif
+    },
 };

@@ -3,9 +3,11 @@
  * J. Struct. Geol. 92; e.g. quartz sand phi 36 -> 31 deg over a strain of
  * 0.5 -> 1.0, c not softened).
  *
- * Law, with e = the particle's accumulated plastic strain eps_p (the sum of
- * ||deps^p||, tensor norm, that every soil particle carries, checkpoints
- * and writes as eps_p) and t = (e - e0) / (e1 - e0) clipped to [0, 1]:
+ * Law, with e = the model's own state variable softening_strain (the sum
+ * of ||deps^p||, tensor norm, over the explicit steps: the same sum as the
+ * accumulated plastic strain eps_p every particle carries, kept by the
+ * model itself, checkpointed and written to snapshots under its name) and
+ * t = (e - e0) / (e1 - e0) clipped to [0, 1]:
  *   phi(e) = phi0 + t (phi1 - phi0),   c(e) = c0 + t (c1 - c0),
  * e0, e1 = softening_start, softening_end; phi0, c0 = friction, cohesion
  * (peak); phi1, c1 = friction_residual, cohesion_residual.
@@ -28,8 +30,7 @@
  * itself), only for the particles inside the softening range.
  *
  * No update8: the cone differs per lane, so the integrator runs the scalar
- * update lane by lane for this model. The state variable is p->eps_p (a
- * per-model state-variable mechanism is a later step of issue 25). */
+ * update lane by lane for this model. */
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -114,23 +115,38 @@ static void dps_init(struct constitutive_params *par, const struct constitutive_
   dps_fit(&q->residual, q, q->phi1, q->c1);
 }
 
-static void dps_moduli(const struct constitutive_params *par, double *K, double *G) {
+static void dps_moduli(const struct constitutive_params *par, struct constitutive_moduli *el) {
   const struct dps_params *q = (const struct dps_params *)par->v;
-  *K = q->peak.K;
-  *G = q->peak.G;
+  *el = (struct constitutive_moduli){.K = q->peak.K, .G = q->peak.G, .young = q->young,
+                                     .poisson = q->poisson};
 }
 
-static int dps_update(const struct constitutive_params *par, double sig[6], const double deps[6],
-                      double eps_p, double *deps_p_norm) {
-  const struct dps_params *q = (const struct dps_params *)par->v;
-  if (eps_p <= q->e0) return dp_update(&q->peak, sig, deps, deps_p_norm);
-  if (eps_p >= q->e1) return dp_update(&q->residual, sig, deps, deps_p_norm);
-  const double t = (eps_p - q->e0) / (q->e1 - q->e0);
+/* Its state: one variable, the plastic strain that drives the softening. */
+enum { S_SOFTENING_STRAIN, S_COUNT };
+static const struct sph_state_var dps_state[S_COUNT] = {
+    {.name = "softening_strain", .unit = "1", .initial = 0.0, .output = 1,
+     .doc = "drucker_prager_softening: plastic strain sum ||deps^p|| driving the softening"},
+};
+
+static int dps_return(const struct dps_params *q, double e, double sig[6], const double deps[6],
+                      double *deps_p_norm) {
+  if (e <= q->e0) return dp_update(&q->peak, sig, deps, deps_p_norm);
+  if (e >= q->e1) return dp_update(&q->residual, sig, deps, deps_p_norm);
+  const double t = (e - q->e0) / (q->e1 - q->e0);
   struct dp_params now;
   dps_fit(&now, q, q->phi0 + t * (q->phi1 - q->phi0), q->c0 + t * (q->c1 - q->c0));
   return dp_update(&now, sig, deps, deps_p_norm);
 }
 
+static int dps_update(const struct constitutive_params *par, double sig[6], const double deps[6],
+                      double *state, double *deps_p_norm) {
+  const int st = dps_return((const struct dps_params *)par->v, state[S_SOFTENING_STRAIN], sig,
+                            deps, deps_p_norm);
+  state[S_SOFTENING_STRAIN] += *deps_p_norm;
+  return st;
+}
+
 const struct constitutive_model constitutive_model_drucker_prager_softening = {
     .name = "drucker_prager_softening", .keys = dps_keys, .nkeys = K_COUNT,
-    .check = dps_check, .init = dps_init, .moduli = dps_moduli, .update = dps_update};
+    .check = dps_check, .init = dps_init, .moduli = dps_moduli, .state = dps_state,
+    .nstate = S_COUNT, .update = dps_update};

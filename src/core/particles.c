@@ -26,6 +26,7 @@ void particles_free(struct sph_particles *p) {
 #define FREE_I(f, t) free(p->f);
   DOUBLE_FIELDS(FREE_D)
   INT_FIELDS(FREE_I)
+  for (int k = 0; k < p->nstate; k++) free(p->state[k]);
   memset(p, 0, sizeof *p);
   free(scratch);
   scratch = NULL;
@@ -36,13 +37,31 @@ int particles_double_arrays(struct sph_particles *p, double **fields[SPH_MAX_FIE
   int n = 0;
 #define LIST_D(id, f) fields[n++] = &p->f;
   DOUBLE_FIELDS(LIST_D)
+  for (int k = 0; k < p->nstate; k++) fields[n++] = &p->state[k];
   return n;
+}
+
+int particles_add_state(struct sph_particles *p, const struct sph_state_var *v) {
+  if (p->n || p->nstate == SPH_MAX_STATE || sph_nfields + p->nstate >= SPH_MAX_FIELDS)
+    sph_error("state variable %s: %s", v->name,
+              p->n ? "added after the particles" : "too many state variables");
+  for (int f = 0; f < sph_nfields + p->nstate; f++)
+    if (!strcmp(particles_double_field_name(p, f), v->name))
+      sph_error("state variable %s: the name of another particle array", v->name);
+  const int k = p->nstate++;
+  p->state_var[k] = v;
+  p->state[k] = p->capacity ? sph_realloc(NULL, p->capacity * sizeof(double)) : NULL;
+  return k;
 }
 
 const char *const *particles_double_field_names(void) {
 #define NAME_D(id, f) #f,
   static const char *const names[] = {DOUBLE_FIELDS(NAME_D) NULL};
   return names;
+}
+
+const char *particles_double_field_name(const struct sph_particles *p, int f) {
+  return f < sph_nfields ? particles_double_field_names()[f] : p->state_var[f - sph_nfields]->name;
 }
 
 void particles_reserve(struct sph_particles *p, size_t cap) {
@@ -53,6 +72,7 @@ void particles_reserve(struct sph_particles *p, size_t cap) {
 #define GROW_I(f, t) p->f = sph_realloc(p->f, c * sizeof(t));
   DOUBLE_FIELDS(GROW_D)
   INT_FIELDS(GROW_I)
+  for (int k = 0; k < p->nstate; k++) p->state[k] = sph_realloc(p->state[k], c * sizeof(double));
   p->capacity = c;
 }
 
@@ -63,6 +83,7 @@ size_t particles_append(struct sph_particles *p) {
 #define ZERO_I(f, t) p->f[i] = 0;
   DOUBLE_FIELDS(ZERO_D)
   INT_FIELDS(ZERO_I)
+  for (int k = 0; k < p->nstate; k++) p->state[k][i] = p->state_var[k]->initial;
   p->material[i] = -1;
   p->wall[i] = -1;
   p->owned[i] = 1;
@@ -74,6 +95,7 @@ void particles_copy(struct sph_particles *p, size_t dst, size_t src) {
 #define COPY_I(f, t) p->f[dst] = p->f[src];
   DOUBLE_FIELDS(COPY_D)
   INT_FIELDS(COPY_I)
+  for (int k = 0; k < p->nstate; k++) p->state[k][dst] = p->state[k][src];
 }
 
 void particles_permute(struct sph_particles *p, const size_t *perm, size_t n_new) {
@@ -96,5 +118,6 @@ void particles_permute(struct sph_particles *p, const size_t *perm, size_t n_new
   }
   DOUBLE_FIELDS(PERM_D)
   INT_FIELDS(PERM_I)
+  for (int k = 0; k < p->nstate; k++) PERM_D(, state[k])
   p->n = n_new;
 }

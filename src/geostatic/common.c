@@ -52,7 +52,9 @@ long geostatic_project(struct sph_sim *s) {
     double sig[6], dep = 0.0;
     for (int q = 0; q < 6; q++) sig[q] = p->sig[q][i];
     const struct sph_material *m = &s->mat[p->material[i]];
-    if (m->model->update(&m->par, sig, zero, p->eps_p[i], &dep) != constitutive_elastic_state) {
+    double st[SPH_MAX_STATE]; /* a copy: no strain, so the state must not move */
+    sim_state_get(m, p, i, st);
+    if (m->model->update(&m->par, sig, zero, st, &dep) != constitutive_elastic_state) {
       moved++;
       for (int q = 0; q < 6; q++) p->sig[q][i] = sig[q];
     }

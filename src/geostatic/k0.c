@@ -74,9 +74,10 @@ int geostatic_k0_run(struct sph_sim *s, struct sph_output *out,
   const double gn = sqrt(s->g[0] * s->g[0] + s->g[1] * s->g[1]);
   double k0m[SPH_MAX_MATERIALS];
   for (int m = 0; m < s->nmat; m++) {
-    const struct sph_material_config *mc = &c->materials[m];
-    k0m[m] = c->geo_k0 == sph_geo_k0_jaky ? 1.0 - sin(mc->friction * M_PI / 180.0)
-                                          : mc->poisson / (1.0 - mc->poisson);
+    struct constitutive_moduli el; /* nu through the model, as the step takes it */
+    s->mat[m].model->moduli(&s->mat[m].par, &el);
+    k0m[m] = c->geo_k0 == sph_geo_k0_jaky ? 1.0 - sin(c->materials[m].friction * M_PI / 180.0)
+                                          : el.poisson / (1.0 - el.poisson);
   }
   for (size_t i = sim_owned_begin(s); i < sim_owned_end(s); i++) {
     if (p->kind[i] != sph_kind_soil) continue;

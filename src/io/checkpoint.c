@@ -271,15 +271,15 @@ int checkpoint_write(struct sph_sim *s, const char *run_dir, const char *config_
   H5Pset_dxpl_mpio(dxpl, H5FD_MPIO_COLLECTIVE);
   if (ok) {
     double **arr[SPH_MAX_FIELDS];
-    int nd = particles_double_arrays(p, arr);
-    const char *const *names = particles_double_field_names();
+    int nd = particles_double_arrays(p, arr); /* the fixed arrays, then the models' state */
     /* fault injection for the tests: die half-way through the Nth checkpoint */
     static int written = 0;
     const char *kill_at = getenv("SANDSPH_FAULT_KILL_IN_CHECKPOINT");
     int die = kill_at && atoi(kill_at) == ++written;
     /* every rank takes every collective step, and all agree on each */
     for (int f = 0; f < nd && ok; f++) {
-      ok = h5_agree(!h5_column_write(file, names[f], H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+      ok = h5_agree(!h5_column_write(file, particles_double_field_name(p, f), H5T_IEEE_F64LE,
+                                     H5T_NATIVE_DOUBLE,
                                      *arr[f] + b, (hsize_t)total, (hsize_t)off, (hsize_t)nloc,
                                      dxpl, 1), s->comm);
       if (die && f == nd / 2) {
@@ -400,16 +400,16 @@ int checkpoint_candidates(const char *dir_or_file, char ***paths) {
  * 0 .. total-1 (a repeated id would become two particles with one
  * identity: the sort by (cell, gid) and every bit-identity claim rest on
  * ids being unique). 0, or 2 (damaged) with the reason on stderr. */
-static int check_columns(hid_t file, const char *path, long long total, long long gid_end) {
-  const char *const *names = particles_double_field_names();
+static int check_columns(const struct sph_particles *p, hid_t file, const char *path,
+                         long long total, long long gid_end) {
   const char *ids[] = {
 #define ID_NAME(f, t) #f,
       SPH_PARTICLE_ID_FIELDS(ID_NAME)
 #undef ID_NAME
   };
-  const int nd = sph_nfields, ni = (int)(sizeof ids / sizeof *ids);
+  const int nd = sph_nfields + p->nstate, ni = (int)(sizeof ids / sizeof *ids);
   for (int f = 0; f < nd + ni; f++) {
-    const char *name = f < nd ? names[f] : ids[f - nd];
+    const char *name = f < nd ? particles_double_field_name(p, f) : ids[f - nd];
     hid_t d = H5Dopen2(file, name, H5P_DEFAULT);
     hid_t sp = d >= 0 ? H5Dget_space(d) : -1;
     hsize_t dims = 0;
@@ -531,7 +531,7 @@ int checkpoint_read(struct sph_sim *s, const char *path) {
                 total, gid_end);
         status = 2;
       }
-      if (!status) status = check_columns(file, path, total, gid_end);
+      if (!status) status = check_columns(&s->p, file, path, total, gid_end);
       if (!status && H5Aexists(file, "processes") > 0) proc_text = h5_attr_string_read(file, "processes");
     }
     free(fmt);
@@ -568,9 +568,9 @@ int checkpoint_read(struct sph_sim *s, const char *path) {
   int ok = file >= 0;
   double **arr[SPH_MAX_FIELDS];
   int nd = particles_double_arrays(p, arr);
-  const char *const *names = particles_double_field_names();
   for (int f = 0; f < nd && ok; f++)
-    ok = !h5_column_read(file, names[f], H5T_NATIVE_DOUBLE, *arr[f], off, n, dxpl);
+    ok = !h5_column_read(file, particles_double_field_name(p, f), H5T_NATIVE_DOUBLE, *arr[f], off,
+                         n, dxpl);
 #define READ_ID(f, t) ok = ok && !h5_column_read(file, #f, H5_MEM_TYPE_##t, p->f, off, n, dxpl);
   SPH_PARTICLE_ID_FIELDS(READ_ID)
 #undef READ_ID

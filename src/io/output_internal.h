@@ -27,7 +27,15 @@ struct sph_output {
   char *provenance;   /* command line, host, start time, ranks x threads */
   size_t buf_bytes;
   long series_rows;   /* rows of series.csv (every rank counts) */
+  /* the datasets of the last snapshot (the fixed ones until the first):
+   * sph_output_fields and the state variables to output */
+  struct sph_output_field fields[64];
+  int nfields;
+  char state_names[SPH_MAX_STATE][64]; /* of those a resume finds in a snapshot */
 };
+
+/* The datasets of the run's snapshots (o->fields, or the fixed ones). */
+const struct sph_output_field *output_fields(const struct sph_output *o, int *n);
 
 /* dir/name (malloc'ed). */
 char *output_join(const char *dir, const char *name);

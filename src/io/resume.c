@@ -42,6 +42,36 @@ static int attr_read(hid_t f, const char *name, hid_t mtype, void *v) {
   return rc;
 }
 
+/* The datasets of a kept snapshot past the fixed ones (its models' state
+ * variables, scalars), so that the index rebuilt before the next snapshot
+ * lists what the files hold; that snapshot rewrites it from the run's list. */
+#if H5_VERSION_GE(1, 12, 0)
+static herr_t state_field(hid_t g, const char *name, const H5L_info2_t *info, void *data) {
+#else
+static herr_t state_field(hid_t g, const char *name, const H5L_info_t *info, void *data) {
+#endif
+  (void)g, (void)info;
+  struct sph_output *o = data;
+  const int k = o->nfields - sph_output_nfields;
+  if (!strcmp(name, "vertex") || k >= SPH_MAX_STATE) return 0;
+  for (int j = 0; j < sph_output_nfields; j++)
+    if (!strcmp(name, sph_output_fields[j].name)) return 0;
+  snprintf(o->state_names[k], sizeof o->state_names[k], "%s", name);
+  o->fields[o->nfields++] = (struct sph_output_field){o->state_names[k], 1, sph_output_f64, "1",
+                                                      "", "Scalar", -1, NULL};
+  return 0;
+}
+
+static void fields_of_snapshot(struct sph_output *o, hid_t f) {
+  o->nfields = 0;
+  for (int j = 0; j < sph_output_nfields; j++) o->fields[o->nfields++] = sph_output_fields[j];
+#if H5_VERSION_GE(1, 12, 0)
+  H5Literate2(f, H5_INDEX_NAME, H5_ITER_INC, NULL, state_field, o);
+#else
+  H5Literate(f, H5_INDEX_NAME, H5_ITER_INC, NULL, state_field, o);
+#endif
+}
+
 int output_resume(struct sph_output *o, const char *from_dir, int nsnap, long step,
                   long series_rows) {
   int status = 0;
@@ -84,6 +114,7 @@ int output_resume(struct sph_output *o, const char *from_dir, int nsnap, long st
                           : attr_read(f, "n_particles", H5T_NATIVE_LLONG, &n)  ? "n_particles"
                                                                               : NULL;
         e.vertex = !bad && H5Lexists(f, "vertex", H5P_DEFAULT) > 0;
+        if (!bad && k == 0) fields_of_snapshot(o, f);
         H5Fclose(f);
         if (bad) {
           sph_report_error("restart: snapshot %s: attribute %s is missing or damaged",
@@ -109,7 +140,11 @@ int output_resume(struct sph_output *o, const char *from_dir, int nsnap, long st
       free(path);
       if (gone) break;
     }
-    if (!status) output_xdmf_write(o->dir, o->snaps, o->nsnap);
+    if (!status) {
+      int nf;
+      const struct sph_output_field *fl = output_fields(o, &nf);
+      output_xdmf_write(o->dir, o->snaps, o->nsnap, fl, nf);
+    }
     /* series.csv: keep the header and the rows up to the checkpoint step */
     char *path = output_join(o->dir, "series.csv");
     FILE *f = fopen(path, "r");

@@ -31,36 +31,92 @@
 
 /* ---- the datasets -------------------------------------------------------- */
 
-enum {
-  F_POSITION, F_VELOCITY, F_DENSITY, F_STRESS, F_PLASTIC_STRAIN,
-  F_PLASTIC_RATE, F_PRESSURE, F_VON_MISES, F_SIGMA1, F_DVOL, F_DXY, F_GID,
-  F_KIND, F_MATERIAL, F_MARKER, F_COUNT
-};
+/* Values computed from a particle (FIELD lines without an array). */
+static void stress_of(const struct sph_particles *p, size_t i, double *pr, double *q, double s1[3]) {
+  double sig[6];
+  for (int c = 0; c < S_N; c++) sig[c] = p->sig[c][i];
+  output_stress_derived(sig, pr, q, s1);
+}
+static void c_pressure(const struct sph_particles *p, size_t i, void *out) {
+  double q, s1[3];
+  stress_of(p, i, out, &q, s1);
+}
+static void c_von_mises(const struct sph_particles *p, size_t i, void *out) {
+  double pr, s1[3];
+  stress_of(p, i, &pr, out, s1);
+}
+static void c_sigma1(const struct sph_particles *p, size_t i, void *out) {
+  double pr, q;
+  stress_of(p, i, &pr, &q, out);
+}
+static void c_dvol(const struct sph_particles *p, size_t i, void *out) {
+  *(double *)out = p->l[0][i] + p->l[3][i];
+}
+static void c_dxy(const struct sph_particles *p, size_t i, void *out) {
+  *(double *)out = 0.5 * (p->l[1][i] + p->l[2][i]);
+}
+static void c_gid(const struct sph_particles *p, size_t i, void *out) {
+  *(int64_t *)out = p->gid[i];
+}
+static void c_kind(const struct sph_particles *p, size_t i, void *out) {
+  *(int32_t *)out = p->kind[i];
+}
+static void c_material(const struct sph_particles *p, size_t i, void *out) {
+  *(int32_t *)out = p->material[i];
+}
+static void c_marker(const struct sph_particles *p, size_t i, void *out) {
+  *(int32_t *)out = p->marker[i];
+}
 
-const struct sph_output_field sph_output_fields[F_COUNT] = {
-  [F_POSITION] = {"position", 3, sph_output_f64, "m", "particle position x y z"},
-  [F_VELOCITY] = {"velocity", 3, sph_output_f64, "m/s", "velocity"},
-  [F_DENSITY] = {"density", 1, sph_output_f64, "kg/m^3", "density"},
-  [F_STRESS] = {"stress", 6, sph_output_f64, "Pa",
-                "Cauchy stress xx yy zz xy yz xz, tension positive"},
-  [F_PLASTIC_STRAIN] = {"plastic_strain", 1, sph_output_f64, "1",
-                        "accumulated plastic strain"},
-  [F_PLASTIC_RATE] = {"plastic_rate", 1, sph_output_f64, "1/s",
-                      "plastic strain rate |d^p| of the last step"},
-  [F_PRESSURE] = {"pressure", 1, sph_output_f64, "Pa",
-                  "tr(stress)/3 (negative in compression)"},
-  [F_VON_MISES] = {"von_mises", 1, sph_output_f64, "Pa", "sqrt(3 J2)"},
-  [F_SIGMA1] = {"sigma1", 3, sph_output_f64, "1",
-                "unit vector of the most compressive in-plane principal stress"},
-  [F_DVOL] = {"dvol", 1, sph_output_f64, "1/s", "volumetric rate l_xx + l_yy"},
-  [F_DXY] = {"dxy", 1, sph_output_f64, "1/s", "shear rate (l_xy + l_yx)/2"},
-  [F_GID] = {"gid", 1, sph_output_i64, "1", "global particle id"},
-  [F_KIND] = {"kind", 1, sph_output_i32, "1", "0 = soil, 1 = wall"},
-  [F_MATERIAL] = {"material", 1, sph_output_i32, "1",
-                  "material index (walls: -1)"},
-  [F_MARKER] = {"marker", 1, sph_output_i32, "1", "colour layer"},
+/* One line per dataset: name, the particle arrays (first of ncomp) or the
+ * function it is computed by, components, type, unit, XDMF attribute
+ * type, doc. A new dataset is one line here (and a compute function if it
+ * is not an array). */
+#define ARRAY(name, first, n, unit, xdmf, doc) \
+  {name, n, sph_output_f64, unit, doc, xdmf, sph_field_##first, NULL}
+#define COMPUTED(name, fn, n, type, unit, xdmf, doc) {name, n, type, unit, doc, xdmf, -1, fn}
+const struct sph_output_field sph_output_fields[] = {
+    ARRAY("position", x_0, 3, "m", "Vector", "particle position x y z"),
+    ARRAY("velocity", v_0, 3, "m/s", "Vector", "velocity"),
+    ARRAY("density", rho, 1, "kg/m^3", "Scalar", "density"),
+    ARRAY("stress", sig_0, 6, "Pa", "Tensor6", "Cauchy stress xx yy zz xy yz xz, tension positive"),
+    ARRAY("plastic_strain", eps_p, 1, "1", "Scalar", "accumulated plastic strain"),
+    ARRAY("plastic_rate", dplastic, 1, "1/s", "Scalar", "plastic strain rate |d^p| of the last step"),
+    COMPUTED("pressure", c_pressure, 1, sph_output_f64, "Pa", "Scalar",
+             "tr(stress)/3 (negative in compression)"),
+    COMPUTED("von_mises", c_von_mises, 1, sph_output_f64, "Pa", "Scalar", "sqrt(3 J2)"),
+    COMPUTED("sigma1", c_sigma1, 3, sph_output_f64, "1", "Vector",
+             "unit vector of the most compressive in-plane principal stress"),
+    COMPUTED("dvol", c_dvol, 1, sph_output_f64, "1/s", "Scalar", "volumetric rate l_xx + l_yy"),
+    COMPUTED("dxy", c_dxy, 1, sph_output_f64, "1/s", "Scalar", "shear rate (l_xy + l_yx)/2"),
+    COMPUTED("gid", c_gid, 1, sph_output_i64, "1", "Scalar", "global particle id"),
+    COMPUTED("kind", c_kind, 1, sph_output_i32, "1", "Scalar", "0 = soil, 1 = wall"),
+    COMPUTED("material", c_material, 1, sph_output_i32, "1", "Scalar",
+             "material index (walls: -1)"),
+    COMPUTED("marker", c_marker, 1, sph_output_i32, "1", "Scalar", "colour layer"),
 };
-const int sph_output_nfields = F_COUNT;
+#undef ARRAY
+#undef COMPUTED
+const int sph_output_nfields = (int)(sizeof sph_output_fields / sizeof *sph_output_fields);
+
+const struct sph_output_field *output_fields(const struct sph_output *o, int *n) {
+  *n = o->nfields ? o->nfields : sph_output_nfields;
+  return o->nfields ? o->fields : sph_output_fields;
+}
+
+/* The run's datasets: the fixed ones, then the state variables to output. */
+static void fields_of_run(struct sph_output *o, const struct sph_particles *p) {
+  const int cap = (int)(sizeof o->fields / sizeof *o->fields);
+  o->nfields = 0;
+  for (int k = 0; k < sph_output_nfields; k++) o->fields[o->nfields++] = sph_output_fields[k];
+  for (int k = 0; k < p->nstate; k++) {
+    const struct sph_state_var *v = p->state_var[k];
+    if (!v->output) continue;
+    if (o->nfields == cap) sph_error("too many snapshot datasets (%d)", cap);
+    o->fields[o->nfields++] = (struct sph_output_field){
+        v->name, 1, sph_output_f64, v->unit, v->doc, "Scalar", sph_nfields + k, NULL};
+  }
+}
 
 /* ---- small helpers ------------------------------------------------------- */
 
@@ -92,72 +148,21 @@ static void attr_string(hid_t loc, const char *name, const char *s, const char *
     sph_error("HDF5: writing attribute %s failed for %s", name, file);
 }
 
-/* Packs field k of the owned particles into o->buf (row major [n][ncomp]). */
-static void pack(struct sph_output *o, const struct sph_particles *p, int k,
-                 size_t nloc) {
+/* Packs dataset f of the owned particles into o->buf (row major [n][ncomp]). */
+static void pack(struct sph_output *o, const struct sph_particles *p,
+                 const struct sph_output_field *f, size_t nloc) {
   const size_t *idx = o->idx;
-  double *d = o->buf;
-  int64_t *g = o->buf;
-  int32_t *w = o->buf;
-  double sig[6], pr, q, s1[3];
-  switch (k) {
-  case F_POSITION:
-    for (size_t j = 0; j < nloc; j++)
-      for (int c = 0; c < 3; c++) d[3 * j + c] = p->x[c][idx[j]];
-    break;
-  case F_VELOCITY:
-    for (size_t j = 0; j < nloc; j++)
-      for (int c = 0; c < 3; c++) d[3 * j + c] = p->v[c][idx[j]];
-    break;
-  case F_DENSITY:
-    for (size_t j = 0; j < nloc; j++) d[j] = p->rho[idx[j]];
-    break;
-  case F_STRESS:
-    for (size_t j = 0; j < nloc; j++)
-      for (int c = 0; c < S_N; c++) d[6 * j + c] = p->sig[c][idx[j]];
-    break;
-  case F_PLASTIC_STRAIN:
-    for (size_t j = 0; j < nloc; j++) d[j] = p->eps_p[idx[j]];
-    break;
-  case F_PLASTIC_RATE:
-    for (size_t j = 0; j < nloc; j++) d[j] = p->dplastic[idx[j]];
-    break;
-  case F_PRESSURE:
-  case F_VON_MISES:
-  case F_SIGMA1:
-    for (size_t j = 0; j < nloc; j++) {
-      for (int c = 0; c < S_N; c++) sig[c] = p->sig[c][idx[j]];
-      output_stress_derived(sig, &pr, &q, s1);
-      if (k == F_PRESSURE)
-        d[j] = pr;
-      else if (k == F_VON_MISES)
-        d[j] = q;
-      else
-        for (int c = 0; c < 3; c++) d[3 * j + c] = s1[c];
+  if (f->array >= 0) {
+    double *d = o->buf;
+    for (int c = 0; c < f->ncomp; c++) {
+      const int a = f->array + c;
+      const double *v = a < sph_nfields ? particles_field(p, a) : p->state[a - sph_nfields];
+      for (size_t j = 0; j < nloc; j++) d[(size_t)f->ncomp * j + c] = v[idx[j]];
     }
-    break;
-  case F_DVOL:
-    for (size_t j = 0; j < nloc; j++) d[j] = p->l[0][idx[j]] + p->l[3][idx[j]];
-    break;
-  case F_DXY:
-    for (size_t j = 0; j < nloc; j++)
-      d[j] = 0.5 * (p->l[1][idx[j]] + p->l[2][idx[j]]);
-    break;
-  case F_GID:
-    for (size_t j = 0; j < nloc; j++) g[j] = p->gid[idx[j]];
-    break;
-  case F_KIND:
-    for (size_t j = 0; j < nloc; j++) w[j] = p->kind[idx[j]];
-    break;
-  case F_MATERIAL:
-    for (size_t j = 0; j < nloc; j++) w[j] = p->material[idx[j]];
-    break;
-  case F_MARKER:
-    for (size_t j = 0; j < nloc; j++) w[j] = p->marker[idx[j]];
-    break;
-  default:
-    sph_error("unknown snapshot field %d", k);
+    return;
   }
+  const size_t bytes = (size_t)f->ncomp * (f->type == sph_output_i32 ? 4 : 8);
+  for (size_t j = 0; j < nloc; j++) f->compute(p, idx[j], (char *)o->buf + bytes * j);
 }
 
 void output_snapshot(struct sph_output *o, const struct sph_particles *p,
@@ -199,10 +204,11 @@ void output_snapshot(struct sph_output *o, const struct sph_particles *p,
   char *tmp = sph_malloc(tl);
   snprintf(tmp, tl, "%s.tmp", path);
   const char *fn = tmp;
+  fields_of_run(o, p);
   { /* room for the file first (see h5_space_check); every rank stops together */
     double per = 0.0; /* bytes per particle, from the dataset list */
-    for (int k = 0; k < F_COUNT; k++)
-      per += sph_output_fields[k].ncomp * (sph_output_fields[k].type == sph_output_i32 ? 4.0 : 8.0);
+    for (int k = 0; k < o->nfields; k++)
+      per += o->fields[k].ncomp * (o->fields[k].type == sph_output_i32 ? 4.0 : 8.0);
     double bytes = (double)ntot * per + (o->config ? (double)strlen(o->config) : 0.0) +
                    (o->provenance ? (double)strlen(o->provenance) : 0.0);
     char why[SPH_PATH_MAX + 160] = "";
@@ -232,8 +238,8 @@ void output_snapshot(struct sph_output *o, const struct sph_particles *p,
   hid_t dcpl = HCHK(H5Pcreate(H5P_DATASET_CREATE), fn);
   HCHK(H5Pset_fill_time(dcpl, H5D_FILL_TIME_NEVER), fn);
 
-  for (int k = 0; k < F_COUNT; k++) {
-    const struct sph_output_field *f = &sph_output_fields[k];
+  for (int k = 0; k < o->nfields; k++) {
+    const struct sph_output_field *f = &o->fields[k];
     hid_t ftype, mtype;
     switch (f->type) {
     case sph_output_i64:
@@ -267,7 +273,7 @@ void output_snapshot(struct sph_output *o, const struct sph_particles *p,
     if (zcpl >= 0) HCHK(H5Pclose(zcpl), fn);
     attr_string(dset, "unit", f->unit, fn);
     if (ntot > 0) {
-      pack(o, p, k, nloc);
+      pack(o, p, f, nloc);
       hsize_t mdims[2] = {nloc ? (hsize_t)nloc : 1, (hsize_t)f->ncomp};
       hid_t mspace = hchk(H5Screate_simple(rank, mdims, NULL), f->name, fn);
       if (nloc > 0) {
@@ -336,7 +342,7 @@ void output_snapshot(struct sph_output *o, const struct sph_particles *p,
     o->snaps = sph_realloc(o->snaps, (size_t)o->snap_cap * sizeof *o->snaps);
   }
   o->snaps[o->nsnap++] = e;
-  if (o->rank == 0 && output_xdmf_write(o->dir, o->snaps, o->nsnap) != 0)
+  if (o->rank == 0 && output_xdmf_write(o->dir, o->snaps, o->nsnap, o->fields, o->nfields) != 0)
     sph_error("cannot write %s/snapshots.xdmf: %s", o->dir, strerror(errno));
   free(tmp);
   free(path);

@@ -23,16 +23,8 @@ static void data_item(FILE *f, const char *indent, const struct sph_output_field
           nt, prec, file, fl->name);
 }
 
-static const char *attribute_type(int ncomp) {
-  switch (ncomp) {
-  case 1: return "Scalar";
-  case 3: return "Vector";
-  case 6: return "Tensor6";
-  default: return "Matrix";
-  }
-}
-
-static void write_grid(FILE *f, const struct sph_output_entry *e) {
+static void write_grid(FILE *f, const struct sph_output_entry *e,
+                       const struct sph_output_field *fields, int nfields) {
   char name[32];
   snprintf(name, sizeof name, "%s", e->file);
   char *dot = strchr(name, '.');
@@ -52,24 +44,24 @@ static void write_grid(FILE *f, const struct sph_output_entry *e) {
              " Format=\"HDF\">%s:/%s</DataItem>\n", e->n, e->file, e->vertex ? "vertex" : "gid");
   fprintf(f, "        </Topology>\n");
   const struct sph_output_field *pos = NULL;
-  for (int k = 0; k < sph_output_nfields; k++)
-    if (strcmp(sph_output_fields[k].name, "position") == 0) pos = &sph_output_fields[k];
+  for (int k = 0; k < nfields; k++)
+    if (strcmp(fields[k].name, "position") == 0) pos = &fields[k];
   if (!pos) sph_error("no position dataset in the snapshot field table");
   fprintf(f, "        <Geometry GeometryType=\"XYZ\">\n");
   data_item(f, "          ", pos, e->n, e->file);
   fprintf(f, "        </Geometry>\n");
-  for (int k = 0; k < sph_output_nfields; k++) {
-    const struct sph_output_field *fl = &sph_output_fields[k];
+  for (int k = 0; k < nfields; k++) {
+    const struct sph_output_field *fl = &fields[k];
     fprintf(f, "        <Attribute Name=\"%s\" AttributeType=\"%s\" Center=\"Node\">\n",
-            fl->name, attribute_type(fl->ncomp));
+            fl->name, fl->xdmf);
     data_item(f, "          ", fl, e->n, e->file);
     fprintf(f, "        </Attribute>\n");
   }
   fprintf(f, "      </Grid>\n");
 }
 
-int output_xdmf_write(const char *dir, const struct sph_output_entry *e,
-                      int count) {
+int output_xdmf_write(const char *dir, const struct sph_output_entry *e, int count,
+                      const struct sph_output_field *fields, int nfields) {
   size_t len = strlen(dir) + 32;
   char *path = sph_malloc(len), *tmp = sph_malloc(len);
   snprintf(path, len, "%s/snapshots.xdmf", dir);
@@ -86,7 +78,7 @@ int output_xdmf_write(const char *dir, const struct sph_output_entry *e,
   fprintf(f, "  <Domain>\n");
   fprintf(f, "    <Grid Name=\"particles\" GridType=\"Collection\" "
              "CollectionType=\"Temporal\">\n");
-  for (int i = 0; i < count; i++) write_grid(f, &e[i]);
+  for (int i = 0; i < count; i++) write_grid(f, &e[i], fields, nfields);
   fprintf(f, "    </Grid>\n  </Domain>\n</Xdmf>\n");
   if (ferror(f)) {
     saved = errno ? errno : EIO;

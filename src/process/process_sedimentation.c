@@ -37,7 +37,9 @@ static void sedimentation_act(struct sph_sim *s, const struct sph_process_config
     if (top[i] > ymax) ymax = top[i];
   ymax += 0.5 * dx; /* the top of the highest particle's cell */
   const int m = config_find_material(&s->cfg, pc->material);
-  const double nu = s->cfg.materials[m].poisson, rho = s->mat[m].rho0, g = fabs(s->g[1]);
+  struct constitutive_moduli el; /* nu through the model, as the k0 method takes it */
+  s->mat[m].model->moduli(&s->mat[m].par, &el);
+  const double nu = el.poisson, rho = s->mat[m].rho0, g = fabs(s->g[1]);
   ch->material = m;
   ch->marker = pc->marker;
   ch->k0 = nu / (1.0 - nu);

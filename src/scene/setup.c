@@ -40,9 +40,20 @@ int scene_setup(struct sph_sim *s, const struct sph_config *cfg, MPI_Comm comm, 
     mat->model = constitutive_model(mc->model);
     if (!mat->model) sph_error("material %s: unknown constitutive model %d", mc->name, mc->model);
     mat->model->init(&mat->par, &in);
-    mat->model->moduli(&mat->par, &mat->K, &mat->G);
+    struct constitutive_moduli el;
+    mat->model->moduli(&mat->par, &el);
+    mat->K = el.K;
+    mat->G = el.G;
     mat->rho0 = mc->density;
     mat->c_p = sqrt((mat->K + 4.0 * mat->G / 3.0) / mc->density);
+    /* the model's state arrays, once per model (materials of one model share them) */
+    mat->state0 = -1;
+    for (int o = 0; o < m && mat->state0 < 0; o++)
+      if (s->mat[o].model == mat->model) mat->state0 = s->mat[o].state0;
+    if (mat->state0 < 0) {
+      mat->state0 = s->p.nstate;
+      for (int k = 0; k < mat->model->nstate; k++) particles_add_state(&s->p, &mat->model->state[k]);
+    }
     if (mat->c_p > s->c_max) s->c_max = mat->c_p;
   }
   s->integrator = integrator_select(cfg);

@@ -2,12 +2,12 @@
  * lanes (core/lanes.h). No include guard: an instance per inclusion, with
  * ADV_W 1 (double: the scalar update of one particle, the reference) or
  * SPH_LANES (lane8: 8 consecutive particles, one per lane), ADV_SFX the
- * suffix of its name. advance_<sfx>(s, i0, lanes, m) updates the soil
+ * suffix of its name, at W = 8 ADV_ISA its enum sph_lanes_isa.
+ * advance_<sfx>(s, i0, lanes, m) updates the soil
  * lanes `lanes` of i0 .. i0 + W - 1, all of material m, and returns the
  * wall contacts. A lane inside a box wall takes the scalar wall_contact
- * (as the scalar update does: it tests the same); the model's update8
- * where this is the AVX-512 variant and the model has one, else its update
- * lane by lane. */
+ * (as the scalar update does: it tests the same); the model's update8 of
+ * this variant where it has one, else its update lane by lane. */
 #define ADV_CAT_(a, b) a##_##b
 #define ADV_CAT(a, b) ADV_CAT_(a, b)
 #if ADV_W == 1
@@ -63,9 +63,10 @@ ADV_CAT(advance, ADV_SFX)(struct sph_sim *s, size_t i0, const AM lanes,
     __builtin_memcpy(deps[q], &de[q], sizeof de[q]);
     __builtin_memcpy(sig[q], p->sig[q] + i0, sizeof de[q]);
   }
-#if ADV_W > 1 && defined(__AVX512F__)
-  if (m->model->update8) {
-    m->model->update8(&m->par, sig, (const double(*)[ADV_W])deps, p->eps_p + i0, dep, lanes);
+#if ADV_W > 1
+  if (m->model->update8[ADV_ISA]) {
+    m->model->update8[ADV_ISA](&m->par, sig, (const double(*)[ADV_W])deps, p->eps_p + i0, dep,
+                               lane8_bits(lanes));
   } else
 #endif
   {
@@ -74,7 +75,10 @@ ADV_CAT(advance, ADV_SFX)(struct sph_sim *s, size_t i0, const AM lanes,
       double sl[6], dl[6];
       for (int q = 0; q < 6; q++) { sl[q] = sig[q][l]; dl[q] = deps[q][l]; }
       dep[l] = 0.0;
-      m->model->update(&m->par, sl, dl, p->eps_p[i0 + l], &dep[l]);
+      double st[SPH_MAX_STATE];
+      sim_state_get(m, p, i0 + l, st);
+      m->model->update(&m->par, sl, dl, st, &dep[l]);
+      sim_state_put(m, p, i0 + l, st);
       for (int q = 0; q < 6; q++) sig[q][l] = sl[q];
     }
   }

@@ -18,6 +18,7 @@
 #undef ADV_SFX
 #define ADV_W SPH_LANES
 #define ADV_SFX portable
+#define ADV_ISA SPH_LANES_PORTABLE
 #include "advance_lanes.h"
 #undef ADV_W
 #undef ADV_SFX

@@ -12,6 +12,7 @@
 #undef ADV_SFX
 #define ADV_W SPH_LANES
 #define ADV_SFX avx2
+#define ADV_ISA SPH_LANES_AVX2
 #include "advance_lanes.h"
 ADVANCE_BLOCKS(avx2)
 #endif

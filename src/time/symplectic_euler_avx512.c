@@ -12,6 +12,7 @@
 #undef ADV_SFX
 #define ADV_W SPH_LANES
 #define ADV_SFX avx512
+#define ADV_ISA SPH_LANES_AVX512
 #include "advance_lanes.h"
 ADVANCE_BLOCKS(avx512)
 #endif

@@ -30,9 +30,11 @@ The slope against the default model's is in docs/results.md, not here.
 import argparse
 import os
 import shutil
+import subprocess
 
 import numpy as np
 
+import isolated  # noqa: E402  (tests/, on the path through scenelib)
 import scenelib
 
 PEAK, RESIDUAL, COHESION, START, END = 32.0, 27.0, 10.0, 0.5, 1.0
@@ -111,6 +113,34 @@ def main():
     rep.check(b.sum() >= 5 and median_abs(f) <= TOL_F,
               "microbeads (drucker_prager): %d yielding, median |F(phi 21)| = %.2e (<= %g)"
               % (b.sum(), median_abs(f), TOL_F))
+
+    # The model's own state variable (issue 25): the same sum of ||deps^p||
+    # as eps_p for its particles, bit for bit (so the law sees what it saw
+    # when eps_p was its state), its initial 0 on the others; a restart on
+    # another layout continues it bit for bit (every dataset of the last
+    # snapshot equal).
+    ss = s.get("softening_strain")
+    rep.check(ss is not None and np.array_equal(ss[sand], e[sand]) and not ss[~sand].any(),
+              "softening_strain (its state variable): = eps_p on the sand (bits), 0 elsewhere")
+    # the last 100 steps on 2 ranks (2 ranks run slower on the test machine)
+    k = int(s["attrs"]["step"]) - 100
+    ck = ["checkpoint.every_steps=%d" % k]
+    half = scenelib.run(a.exe, os.path.join(scenelib.ROOT, "config", "shortening_quick.ini"),
+                        SOFT + a.sets + ck, max_steps=k)
+    cmd = ["mpiexec", "-n", "2", "--oversubscribe", "--bind-to", "none", a.exe, "run",
+           os.path.join(scenelib.ROOT, "config", "shortening_quick.ini"), "--restart", half, "--quiet"]
+    for x in SOFT + a.sets + ck:
+        cmd += ["--set", x]
+    r = isolated.run(cmd, env=dict(scenelib.ENV, OMP_NUM_THREADS="1"), stdout=subprocess.PIPE,
+                     stderr=subprocess.STDOUT, text=True)
+    t = scenelib.load(scenelib.snapshots(half)[-1]) if r.returncode == 0 else {}
+    diff = [k for k in s if k != "attrs" and (k not in t or not np.array_equal(s[k], t[k]))]
+    rep.check(r.returncode == 0 and not diff and "softening_strain" in t,
+              "restart 100 steps before the end on 2 ranks: every dataset of the last snapshot identical "
+              "(softening_strain included)%s" % (" -- differs: %s" % diff if diff else ""))
+    if r.returncode:
+        print(r.stdout[-3000:])
+    shutil.rmtree(half, ignore_errors=True)
     shutil.rmtree(out, ignore_errors=True)
     rep.finish()
 

@@ -38,8 +38,10 @@ int main(void) {
   const struct constitutive_model *m = constitutive_model(constitutive_elastic);
   struct constitutive_params par;
   m->init(&par, &in);
-  double K, G;
-  m->moduli(&par, &K, &G);
+  struct constitutive_moduli el;
+  m->moduli(&par, &el);
+  const double K = el.K, G = el.G;
+  check(el.young == E && el.poisson == nu, "E and nu as given", 0, 0);
   check(fabs(K - E / (3 * (1 - 2 * nu))) / K < 1e-15, "K = E/(3(1-2nu))",
         fabs(K - E / (3 * (1 - 2 * nu))) / K, 1e-15);
   check(fabs(G - mu) / G < 1e-15, "G = E/(2(1+nu))", fabs(G - mu) / G, 1e-15);
@@ -57,7 +59,7 @@ int main(void) {
     const double *de = paths[k];
     const double tr = de[0] + de[1] + de[2];
     for (int q = 0; q < 6; q++) want[q] = sig0[q] + 2 * mu * de[q] + (q < 3 ? lam * tr : 0.0);
-    int st = m->update(&par, sig, de, 0.0, &dep);
+    int st = m->update(&par, sig, de, NULL, &dep); /* no state */
     double err = 0;
     for (int q = 0; q < 6; q++) err = fmax(err, fabs(sig[q] - want[q]) / (fabs(want[q]) + 1.0));
     char what[96];
@@ -79,15 +81,16 @@ int main(void) {
     double a[6], b[6], da = 0, db = 0;
     memcpy(a, sig0, sizeof a);
     memcpy(b, sig0, sizeof b);
-    int sa = dp->update(&dpar, a, paths[k], 0.0, &da), sb = dp_update(&direct, b, paths[k], &db);
+    int sa = dp->update(&dpar, a, paths[k], NULL, &da), sb = dp_update(&direct, b, paths[k], &db);
     same &= sa == sb && !memcmp(a, b, sizeof a) && da == db;
     if (sa >= 0 && sa < 3) seen[sa] = 1;
   }
   check(same, "4 paths identical", 0, 0);
   check(seen[dp_elastic] && seen[dp_cone] && seen[dp_apex],
         "the paths reach the elastic, cone and apex returns", 0, 0);
-  dp->moduli(&dpar, &K, &G);
-  check(K == direct.K && G == direct.G, "moduli identical", 0, 0);
+  dp->moduli(&dpar, &el);
+  check(el.K == direct.K && el.G == direct.G && el.young == in.young && el.poisson == in.poisson,
+        "moduli identical", 0, 0);
 
   printf("%d failure(s)\n", failures);
   return failures ? 1 : 0;

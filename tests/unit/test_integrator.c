@@ -1,10 +1,13 @@
 /* Unit test of the vector integrator (time/symplectic_euler.c, the lane
- * source advance_lanes.h; Drucker-Prager's update8 in the avx512 variant,
- * its update lane by lane in the others): the same particles advanced by
- * each vector variant this build has and this CPU runs (portable always)
- * and by the scalar loop (the reference) must agree bit for bit, with
- * lanes that are walls, lanes pushed inside a box wall (wall_contact),
- * elastic, cone and apex returns and density clamping among them. */
+ * source advance_lanes.h, with Drucker-Prager's update8 of the same
+ * variant, the lane source constitutive/drucker_prager_lanes.h): the same
+ * particles advanced by each vector variant this build has and this CPU
+ * runs (portable always) and by the scalar loop (the reference) must agree
+ * bit for bit, with lanes that are walls, lanes pushed inside a box wall
+ * (wall_contact), elastic, cone and apex returns and density clamping
+ * among them. And each variant's update8 alone against dp_update (its
+ * W = 1 instance) lane by lane, for every one of the 256 lane masks, the
+ * lanes outside the mask untouched. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -100,6 +103,52 @@ static int compare(enum sph_lanes_isa v) {
   return ok;
 }
 
+/* Drucker-Prager's update8 of variant v against its update lane by lane
+ * on random states (elastic, cone and apex returns; phi = 32 and 0, the
+ * latter without an apex), every lane mask; 1 if bit-identical. */
+static int compare_update8(enum sph_lanes_isa v) {
+  const struct constitutive_model *m = constitutive_model(constitutive_drucker_prager);
+  if (!m->update8[v]) {
+    printf("  [FAIL] %s: drucker_prager has no update8 for these lanes\n", sph_lanes_isa_names[v]);
+    return 0;
+  }
+  int bad = 0, seen[3] = {0, 0, 0};
+  for (int f = 0; f < 2; f++) {
+    const struct constitutive_input in = {.young = 2e5, .poisson = 0.3, .friction = f ? 0 : 32,
+                                          .dilation = 0, .cohesion = 10, .dp_match = 0};
+    struct constitutive_params par;
+    m->init(&par, &in);
+    lcg = 999ULL + (unsigned)f;
+    for (unsigned lanes = 0; lanes < 256; lanes++) {
+      double sig[6][8], deps[6][8], eps_p[8], dep[8], ref[6][8], rdep[8];
+      for (int l = 0; l < 8; l++) {
+        const double pr = (l % 3 == 0) ? 200.0 : -500.0 * (1.0 + uni()); /* tension: apex */
+        for (int q = 0; q < 6; q++) {
+          sig[q][l] = (q < 3 ? pr : 0.0) + 300 * uni();
+          deps[q][l] = 1e-3 * uni() * (l % 4 == 1 ? 1e-3 : 1.0); /* small: elastic */
+        }
+        eps_p[l] = 0.01 * (1 + uni());
+        dep[l] = rdep[l] = -1.0; /* untouched outside the mask */
+      }
+      memcpy(ref, sig, sizeof ref);
+      for (int l = 0; l < 8; l++) {
+        if (!(lanes >> l & 1)) continue;
+        double sl[6], dl[6];
+        for (int q = 0; q < 6; q++) { sl[q] = ref[q][l]; dl[q] = deps[q][l]; }
+        seen[m->update(&par, sl, dl, &eps_p[l], &rdep[l])]++;
+        for (int q = 0; q < 6; q++) ref[q][l] = sl[q];
+      }
+      m->update8[v](&par, sig, (const double(*)[8])deps, eps_p, dep, lanes);
+      bad += memcmp(sig, ref, sizeof sig) != 0 || memcmp(dep, rdep, sizeof dep) != 0;
+    }
+  }
+  const int ok = !bad && seen[0] && seen[1] && seen[2];
+  printf("  [%s] %s update8 == drucker_prager's update lane by lane, bit for bit, over the 256 "
+         "lane masks (%d elastic, %d cone, %d apex lanes; %d masks differ)\n", ok ? "ok" : "FAIL",
+         sph_lanes_isa_names[v], seen[0], seen[1], seen[2], bad);
+  return ok;
+}
+
 int main(void) {
   int failures = 0;
   for (int v = SPH_LANES_PORTABLE; v < SPH_LANES_NISA; v++) {
@@ -110,6 +159,7 @@ int main(void) {
       continue;
     }
     failures += !compare((enum sph_lanes_isa)v);
+    failures += !compare_update8((enum sph_lanes_isa)v);
   }
   printf("test_integrator: %s\n", failures ? "FAILED" : "all checks passed");
   return failures ? 1 : 0;

@@ -1,5 +1,7 @@
-/* Unit test of the fast pair loops (sph/rates.c, walls/extrapolate.c):
- * on a jittered patch of soil over a wall (some soil within the wall
+/* Unit test of the fast pair loops (sph/rates.c, walls/extrapolate.c,
+ * both written once over lanes: rates_lanes.h, extrapolate_lanes.h):
+ * on a jittered patch of soil over a base and beside a side wall (which
+ * fills some wall groups: all 8 lanes taken; some soil within the wall
  * repulsion distance, viscosity on and off per pair, Bonet-Lok), the
  * rates and the wall extrapolation must be bit-identical whether they run
  * the cell walk, the scalar neighbour lists (the lane source at W = 1, the
@@ -56,7 +58,7 @@ static void setup(struct sph_sim *s, int kernel) {
   for (int iy = 0; iy < 18; iy++)
     for (int ix = 0; ix < 46; ix++) {
       const size_t i = particles_append(p);
-      const int wall = iy < 4;
+      const int wall = iy < 4 || ix < 3; /* the base and a side: full wall groups */
       p->kind[i] = wall ? sph_kind_wall : sph_kind_soil;
       p->wall[i] = wall ? 0 : -1;
       p->material[i] = wall ? -1 : 0;
@@ -174,6 +176,28 @@ int main(void) {
       }
       setup(&s, kernels[t]);
       run(&s, 1, (enum sph_lanes_isa)v, got);
+      /* the walls' extrapolated values alone (sig, rho, vw: fields 7 ..
+       * 13), so that a difference names the extrapolation */
+      size_t near_walls = 0, walls = 0, wall_bad = 0;
+      for (size_t i = 0; i < s.p.n; i++) {
+        if (s.p.kind[i] != sph_kind_wall) continue;
+        walls++;
+        near_walls += ref[14 * i + 7] != 0.0; /* soil within the support */
+        wall_bad += memcmp(ref + 14 * i + 7, got + 14 * i + 7, 7 * sizeof(double)) != 0;
+      }
+      size_t full = 0; /* wall groups with all 8 lanes taken */
+      for (size_t g = 0; g < s.nlist.walls.n; g++) {
+        int taken = 0;
+        for (int l = 0; l < NLIST_LANES; l++)
+          taken += s.nlist.walls.i[(size_t)NLIST_LANES * g + l] != (uint32_t)s.p.n;
+        full += taken == NLIST_LANES;
+      }
+      const int wok = wall_bad == 0 && near_walls > 0 && near_walls < walls && full > 0;
+      printf("  [%s] %s: the wall extrapolation, %s%s over the lists == the cell walk, bit for "
+             "bit (%zu of %zu walls with soil near, %zu full groups of %zu; %zu differ)\n",
+             wok ? "ok" : "FAIL", names[t], sph_lanes_isa_names[v], vector ? " lanes" : "",
+             near_walls, walls, full, s.nlist.walls.n, wall_bad);
+      failures += !wok;
       const int ok = memcmp(ref, got, nv * sizeof(double)) == 0;
       printf("  [%s] %s: %s%s over the lists == the cell walk, bit for bit (%zu particles, "
              "%ld pairs in the wall repulsion)\n", ok ? "ok" : "FAIL", names[t],

@@ -49,9 +49,11 @@ static int same_as_dp(const struct constitutive_model *m, const struct constitut
     double a[6], b[6], da = -1, db = -2;
     memcpy(a, sig0, sizeof a);
     memcpy(b, sig0, sizeof b);
-    const int sa = m->update(par, a, paths[k], eps_p, &da);
+    double st = eps_p; /* its state: advanced by the increment's ||deps^p|| */
+    const int sa = m->update(par, a, paths[k], &st, &da);
     const int sb = dp_update(ref, b, paths[k], &db);
-    same &= sa == sb && sa == expect_state[k] && !memcmp(a, b, sizeof a) && da == db;
+    same &= sa == sb && sa == expect_state[k] && !memcmp(a, b, sizeof a) && da == db &&
+            st == eps_p + da;
   }
   return same;
 }
@@ -72,7 +74,8 @@ int main(void) {
   const char *match_name[3] = {"plane_strain", "compression_cone", "plane_strain_flow"};
   const double phi0 = 36, phi1 = 31, c0 = 30, c1 = 5, e0 = 0.5, e1 = 1.0;
   const struct constitutive_model *m = constitutive_model(constitutive_drucker_prager_softening);
-  check(m == &constitutive_model_drucker_prager_softening && m->update8 == NULL &&
+  check(m == &constitutive_model_drucker_prager_softening && !m->update8[SPH_LANES_PORTABLE] &&
+            !m->update8[SPH_LANES_AVX2] && !m->update8[SPH_LANES_AVX512] &&
             !strcmp(m->name, "drucker_prager_softening"),
         "registry: the entry, named, scalar update only", 0, 0);
 
@@ -92,9 +95,10 @@ int main(void) {
       struct dp_params peak, res;
       dp_params_from_mohr_coulomb(&peak, in.young, in.poisson, phi0, psi, c0, match);
       dp_params_from_mohr_coulomb(&res, in.young, in.poisson, phi1, fmin(psi, phi1), c1, match);
-      double K, G;
-      m->moduli(&par, &K, &G);
-      check(K == peak.K && G == peak.G, "moduli = drucker_prager's", 0, 0);
+      struct constitutive_moduli el;
+      m->moduli(&par, &el);
+      check(el.K == peak.K && el.G == peak.G && el.young == in.young && el.poisson == in.poisson,
+            "moduli = drucker_prager's", 0, 0);
 
       const double below[3] = {0.0, 0.3, e0};
       int ok = 1;
@@ -117,7 +121,8 @@ int main(void) {
         for (int k = 0; k < 4; k++) {
           double a[6], dep = -1;
           memcpy(a, sig0, sizeof a);
-          const int st = m->update(&par, a, paths[k], mid[j], &dep);
+          double e = mid[j];
+          const int st = m->update(&par, a, paths[k], &e, &dep);
           states &= st == expect_state[k] && (st == dp_elastic) == (dep == 0.0);
           if (st == dp_elastic) continue;
           const double pm = (a[0] + a[1] + a[2]) / 3.0;
@@ -141,16 +146,21 @@ int main(void) {
       double jump = 0;
       for (int end = 0; end < 2; end++)
         for (int k = 1; k < 4; k++) {
-          double a[6], b[6], da, db;
+          double a[6], b[6], da, db, e = end ? e1 * (1 - 1e-12) : e0 * (1 + 1e-12);
           memcpy(a, sig0, sizeof a);
           memcpy(b, sig0, sizeof b);
-          m->update(&par, a, paths[k], end ? e1 * (1 - 1e-12) : e0 * (1 + 1e-12), &da);
+          m->update(&par, a, paths[k], &e, &da);
           dp_update(end ? &res : &peak, b, paths[k], &db);
           for (int q = 0; q < 6; q++) jump = fmax(jump, fabs(a[q] - b[q]) / (1.0 + fabs(b[q])));
         }
       check(jump <= 1e-9, "just inside start and end: = the peak and residual returns", jump, 1e-9);
     }
 
+  printf("its state: one declared variable, checkpointed and output\n");
+  const struct constitutive_model *dps = constitutive_model(constitutive_drucker_prager_softening);
+  check(dps->nstate == 1 && !strcmp(dps->state[0].name, "softening_strain") &&
+            dps->state[0].initial == 0.0 && dps->state[0].output,
+        "softening_strain, initially 0, in snapshots", dps->nstate, 1);
   printf("stateless models ignore eps_p (bits)\n");
   const struct constitutive_input in = {.young = 5e6, .poisson = 0.3, .friction = 32,
                                         .dilation = 0, .cohesion = 10, .dp_match = 0};
@@ -164,8 +174,9 @@ int main(void) {
       double a[6], b[6], da = -1, db = -2;
       memcpy(a, sig0, sizeof a);
       memcpy(b, sig0, sizeof b);
-      const int sa = s->update(&par, a, paths[k], 0.0, &da);
-      const int sb = s->update(&par, b, paths[k], 7.5, &db);
+      double ea = 0.0, eb = 7.5;
+      const int sa = s->update(&par, a, paths[k], &ea, &da);
+      const int sb = s->update(&par, b, paths[k], &eb, &db);
       same &= sa == sb && !memcmp(a, b, sizeof a) && da == db;
     }
     char what[96];

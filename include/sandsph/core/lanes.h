@@ -45,18 +45,24 @@ typedef int64_t lmask8 __attribute__((vector_size(8 * SPH_LANES))); /* 0 / -1 pe
 LANE_INLINE int lane1_lt(double a, double b) { return a < b; }
 LANE_INLINE int lane1_gt(double a, double b) { return a > b; }
 LANE_INLINE int lane1_ge(double a, double b) { return a >= b; }
+LANE_INLINE int lane1_le(double a, double b) { return a <= b; }
 LANE_INLINE int lane1_ne(double a, double b) { return a != b; }
 #if defined(__AVX512F__)
 LANE_INLINE lmask8 lane8_lt(lane8 a, double b) { return _mm512_cmp_pd_mask(a, _mm512_set1_pd(b), _CMP_LT_OQ); }
 LANE_INLINE lmask8 lane8_gt(lane8 a, double b) { return _mm512_cmp_pd_mask(a, _mm512_set1_pd(b), _CMP_GT_OQ); }
 LANE_INLINE lmask8 lane8_ge(lane8 a, double b) { return _mm512_cmp_pd_mask(a, _mm512_set1_pd(b), _CMP_GE_OQ); }
+LANE_INLINE lmask8 lane8_le(lane8 a, double b) { return _mm512_cmp_pd_mask(a, _mm512_set1_pd(b), _CMP_LE_OQ); }
+LANE_INLINE lmask8 lane8_le_lane(lane8 a, lane8 b) { return _mm512_cmp_pd_mask(a, b, _CMP_LE_OQ); }
 LANE_INLINE lmask8 lane8_ne(lane8 a, double b) { return _mm512_cmp_pd_mask(a, _mm512_set1_pd(b), _CMP_NEQ_UQ); }
 LANE_INLINE lmask8 lane8_mask_bits(unsigned bits) { return (lmask8)bits; }
+LANE_INLINE unsigned lane8_bits(lmask8 m) { return m; }
 LANE_INLINE int lane8_mask_lane(lmask8 m, int l) { return (m >> l) & 1; }
 #else /* the C operators: the same predicates (!= is unordered-or-not-equal) */
 LANE_INLINE lmask8 lane8_lt(lane8 a, double b) { return a < b; }
 LANE_INLINE lmask8 lane8_gt(lane8 a, double b) { return a > b; }
 LANE_INLINE lmask8 lane8_ge(lane8 a, double b) { return a >= b; }
+LANE_INLINE lmask8 lane8_le(lane8 a, double b) { return a <= b; }
+LANE_INLINE lmask8 lane8_le_lane(lane8 a, lane8 b) { return a <= b; }
 LANE_INLINE lmask8 lane8_ne(lane8 a, double b) { return a != b; }
 LANE_INLINE lmask8 lane8_mask_bits(unsigned bits) {
   lmask8 m;
@@ -64,6 +70,12 @@ LANE_INLINE lmask8 lane8_mask_bits(unsigned bits) {
   return m;
 }
 LANE_INLINE int lane8_mask_lane(lmask8 m, int l) { return m[l] != 0; }
+/* bit l set where lane l is (the inverse of lane8_mask_bits) */
+LANE_INLINE unsigned lane8_bits(lmask8 m) {
+  unsigned bits = 0;
+  for (int l = 0; l < SPH_LANES; l++) bits |= (unsigned)(m[l] != 0) << l;
+  return bits;
+}
 #endif
 
 LANE_INLINE double lane1_select(int m, double a, double b) { return m ? a : b; }
@@ -84,6 +96,16 @@ LANE_INLINE lane8 lane8_select(lmask8 m, lane8 a, lane8 b) {
 }
 LANE_INLINE int lane1_andnot(int a, int b) { return a & !b; }
 LANE_INLINE lmask8 lane8_andnot(lmask8 a, lmask8 b) { return (lmask8)(a & ~b); }
+/* lane_andnot(m, lane_ge(a, b)) in one masked compare (with AVX-512 the
+ * mask then feeds the gathers without a trip through a general register) */
+LANE_INLINE int lane1_andnot_ge(int m, double a, double b) { return m & !(a >= b); }
+LANE_INLINE lmask8 lane8_andnot_ge(lmask8 m, lane8 a, double b) {
+#if defined(__AVX512F__)
+  return _mm512_mask_cmp_pd_mask(m, a, _mm512_set1_pd(b), _CMP_NGE_UQ);
+#else
+  return lane8_andnot(m, lane8_ge(a, b));
+#endif
+}
 LANE_INLINE int lane1_any(int m) { return m != 0; }
 LANE_INLINE int lane8_any(lmask8 m) {
 #if defined(__AVX512F__)
@@ -117,9 +139,38 @@ LANE_INLINE double lane1_gather(int m, const double *base, const uint32_t *j) {
   return m ? base[*j] : 0.0;
 }
 LANE_INLINE lane8 lane8_gather(lmask8 m, const double *base, const uint32_t *j) {
+  /* the hardware gathers read only the lanes in m (indices < 2^31) */
+#if defined(__AVX512F__)
+  return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), m, _mm256_loadu_si256((const __m256i *)j),
+                                  base, 8);
+#elif defined(__AVX2__)
+  __m256i mlo, mhi;
+  __builtin_memcpy(&mlo, &m, sizeof mlo);
+  __builtin_memcpy(&mhi, (const char *)&m + sizeof mlo, sizeof mhi);
+  const __m256d lo = _mm256_mask_i32gather_pd(_mm256_setzero_pd(), base,
+                                              _mm_loadu_si128((const __m128i *)j),
+                                              _mm256_castsi256_pd(mlo), 8);
+  const __m256d hi = _mm256_mask_i32gather_pd(_mm256_setzero_pd(), base,
+                                              _mm_loadu_si128((const __m128i *)(j + 4)),
+                                              _mm256_castsi256_pd(mhi), 8);
+  return (lane8){lo[0], lo[1], lo[2], lo[3], hi[0], hi[1], hi[2], hi[3]};
+#else
   lane8 r;
   for (int l = 0; l < SPH_LANES; l++) r[l] = lane8_mask_lane(m, l) ? base[j[l]] : 0.0;
   return r;
+#endif
+}
+
+/* The lanes l with j[l] != pad (a neighbour-list row's real entries). */
+LANE_INLINE lmask8 lane8_index_ne(const uint32_t *j, uint32_t pad) {
+#if defined(__AVX512F__)
+  const __m512i v = _mm512_castsi256_si512(_mm256_loadu_si256((const __m256i *)j));
+  return (lmask8)_mm512_mask_cmpneq_epi32_mask(0xff, v, _mm512_set1_epi32((int)pad));
+#else
+  unsigned bits = 0;
+  for (int l = 0; l < SPH_LANES; l++) bits |= (unsigned)(j[l] != pad) << l;
+  return lane8_mask_bits(bits);
+#endif
 }
 
 /* x in every lane */
@@ -144,15 +195,20 @@ LANE_INLINE void lane8_store_if(lmask8 m, double *p, lane8 v) {
 #endif
 }
 
-/* Masks: what lane_lt, _gt, _ge, _ne (a lane against a scalar) give; int
+/* Masks: what lane_lt, _gt, _ge, _le, _ne (a lane against a scalar) give; int
  * 0/1 at W = 1, lmask8 at W = 8 (a k mask with AVX-512, 0/-1 lanes
  * otherwise). Combine them with & into a variable of the mask type, and
  * with lane_andnot (a and not b); ! and ~ alone differ between the two. */
 #define lane_lt(a, b) _Generic((a), double: lane1_lt, lane8: lane8_lt)(a, b)
 #define lane_gt(a, b) _Generic((a), double: lane1_gt, lane8: lane8_gt)(a, b)
 #define lane_ge(a, b) _Generic((a), double: lane1_ge, lane8: lane8_ge)(a, b)
+/* lane_le also compares two lanes (b a lane of the type of a) */
+#define lane_le(a, b) \
+  _Generic((a), double: lane1_le, lane8: _Generic((b), lane8: lane8_le_lane, default: lane8_le))(a, b)
 #define lane_ne(a, b) _Generic((a), double: lane1_ne, lane8: lane8_ne)(a, b)
 #define lane_andnot(a, b) _Generic((a), int: lane1_andnot, lmask8: lane8_andnot)(a, b)
+#define lane_andnot_ge(m, a, b) \
+  _Generic((a), double: lane1_andnot_ge, lane8: lane8_andnot_ge)(m, a, b)
 #define lane_any(m) _Generic((m), int: lane1_any, lmask8: lane8_any)(m)
 /* a where m, else b */
 #define lane_select(m, a, b) _Generic((a), double: lane1_select, lane8: lane8_select)(m, a, b)

@@ -13,6 +13,21 @@ enum sph_kind { sph_kind_soil = 0, sph_kind_wall = 1 };
  * Voigt order: xx yy zz xy yz xz. */
 enum { S_XX = 0, S_YY, S_ZZ, S_XY, S_YZ, S_XZ, S_N };
 
+/* A per-particle state variable a constitutive model declares (its
+ * `state` in constitutive/model.h, CB-Geo's state_vars): one double array
+ * each, which travels with the particle like every other (migration,
+ * ghosts, permutation) and is checkpointed under its name, so a restart
+ * continues it bit for bit (there is no "not checkpointed": a value a
+ * restart may lose is not state). */
+struct sph_state_var {
+  const char *name;  /* its dataset in checkpoints and snapshots */
+  const char *unit;  /* SI unit ("1" for dimensionless) */
+  const char *doc;   /* one line */
+  double initial;    /* every new particle's value */
+  int output;        /* 1: a dataset of every snapshot too */
+};
+#define SPH_MAX_STATE 8
+
 struct sph_particles {
   size_t n;          /* particles stored (owned + ghosts) */
   size_t n_owned;    /* owned particles: those whose state this rank advances */
@@ -45,6 +60,12 @@ struct sph_particles {
   double *as[3];     /* artificial stress R (xx yy xy), Gray-Monaghan */
   double *vw[3];     /* wall: velocity seen by soil (slip condition applied) */
   double *dplastic;  /* |d^p| of the last step, 1/s (thrust detection) */
+
+  /* the run's models' state variables (particles_add_state), slot k of
+   * variable state_var[k]; a particle uses the slots of its material's model */
+  int nstate;
+  const struct sph_state_var *state_var[SPH_MAX_STATE];
+  double *state[SPH_MAX_STATE];
 };
 
 void particles_init(struct sph_particles *p);
@@ -57,6 +78,9 @@ size_t particles_append(struct sph_particles *p);
 void particles_permute(struct sph_particles *p, const size_t *perm, size_t n_new);
 /* Copies particle src to dst (all fields). */
 void particles_copy(struct sph_particles *p, size_t dst, size_t src);
+/* Adds the array of a state variable, before any particle exists; returns
+ * its slot (p->state[slot]). */
+int particles_add_state(struct sph_particles *p, const struct sph_state_var *v);
 
 /* Every array of the struct, listed once. X(id, member): the double
  * arrays; the identity arrays that travel with a particle (migration,
@@ -88,10 +112,14 @@ enum sph_field {
 double *particles_field(const struct sph_particles *p, enum sph_field f);
 
 /* Fills fields[] with the address of every double array (for pack loops
- * that must not forget a field); returns their number (<= SPH_MAX_FIELDS). */
+ * that must not forget a field): the fixed ones in list order, then the
+ * state variables; returns their number (<= SPH_MAX_FIELDS). */
 #define SPH_MAX_FIELDS 64
 int particles_double_arrays(struct sph_particles *p, double **fields[SPH_MAX_FIELDS]);
-/* Their names, in the same order, NULL-terminated ("x[0]", "sig[3]", ...). */
+/* The names of the fixed ones, in the same order, NULL-terminated ("x[0]",
+ * "sig[3]", ...). */
 const char *const *particles_double_field_names(void);
+/* The name of array f of particles_double_arrays (fixed or state). */
+const char *particles_double_field_name(const struct sph_particles *p, int f);
 
 #endif

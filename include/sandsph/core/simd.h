@@ -1,7 +1,9 @@
 /* Vector loops, chosen at run time. A loop written once over lanes
  * (core/lanes.h) is compiled for each instruction set, the variants of
- * enum sph_lanes_isa; sph_lanes_isa() says which one runs: the widest this
- * CPU has, or the scalar loop when the environment variable
+ * enum sph_lanes_isa; sph_lanes_isa() says which one runs: AVX-512 where
+ * the CPU has it, else the scalar loop (the AVX2 and portable lanes were
+ * measured slower than it, src/core/simd.c), or the scalar loop when the
+ * environment variable
  * SANDSPH_NO_SIMD (any value) is set, or the one SANDSPH_LANES names
  * (scalar, portable, avx2, avx512; where supported). Every lane does the operations of
  * the scalar loop in the same order (IEEE +, -, *, /, sqrt are exact per
@@ -10,8 +12,9 @@
  * build option -Dsimd=portable (SPH_SIMD_PORTABLE) builds the portable
  * variant only.
  *
- * Loops not yet written over lanes keep an AVX-512 twin (functions marked
- * SPH_AVX512), run when sph_simd_available(). */
+ * Every vector loop is written over lanes since issue 25 (no AVX-512 twin
+ * is left); SPH_AVX512 and sph_simd_available() remain for code outside
+ * the tree that used them. */
 #ifndef SANDSPH_CORE_SIMD_H
 #define SANDSPH_CORE_SIMD_H
 

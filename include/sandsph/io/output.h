@@ -25,7 +25,8 @@ struct sph_output *output_open(const char *dir, const struct sph_config *cfg,
  * density[n], stress[n][6] (xx yy zz xy yz xz), plastic_strain[n],
  * plastic_rate[n], pressure[n], von_mises[n], sigma1[n][3] (unit vector of
  * the most compressive principal stress), dvol[n], dxy[n], gid[n] (int64),
- * kind[n], material[n], marker[n] (int32). Attributes on "/": time,
+ * kind[n], material[n], marker[n] (int32), then every state variable of
+ * the run's models that asks for output ([n], by its name). Attributes on "/": time,
  * shortening, step, stage, config (the resolved INI text), version. */
 void output_snapshot(struct sph_output *o, const struct sph_particles *p,
                      const struct sph_diagnostics *d);
@@ -60,7 +61,9 @@ void output_close(struct sph_output *o);
 
 /* ---- Shared by the three output sources (not for the rest of the code) ---- */
 
-/* One dataset of a snapshot, in file order. */
+/* One dataset of a snapshot, in file order: one table line each
+ * (snapshot.c, SWIFT's io_make_output_field), from which the HDF5 dataset
+ * and its XDMF attribute (xdmf.c) are both made. */
 enum sph_output_type { sph_output_f64 = 0, sph_output_i64 = 1, sph_output_i32 = 2 };
 struct sph_output_field {
   const char *name;  /* dataset name under "/" */
@@ -68,7 +71,16 @@ struct sph_output_field {
   int type;          /* enum sph_output_type */
   const char *unit;  /* SI unit ("1" for dimensionless) */
   const char *doc;   /* one line */
+  const char *xdmf;  /* XDMF AttributeType: Scalar, Vector, Tensor6 */
+  /* the values: the double arrays array .. array + ncomp - 1 (indices into
+   * particles_double_arrays: enum sph_field, or sph_nfields + a state
+   * slot), or (array < 0) compute, which writes particle i's ncomp values
+   * of `type` to out */
+  int array;
+  void (*compute)(const struct sph_particles *p, size_t i, void *out);
 };
+/* The fixed datasets; a run's snapshots add its models' state variables
+ * that ask for output (struct sph_state_var), after these. */
 extern const struct sph_output_field sph_output_fields[];
 extern const int sph_output_nfields;
 
@@ -84,8 +96,8 @@ struct sph_output_entry {
 
 /* Writes dir/snapshots.xdmf (via dir/snapshots.xdmf.tmp and rename) for
  * the `count` entries. Rank 0 only. Returns 0, or -1 with errno set. */
-int output_xdmf_write(const char *dir, const struct sph_output_entry *e,
-                      int count);
+int output_xdmf_write(const char *dir, const struct sph_output_entry *e, int count,
+                      const struct sph_output_field *fields, int nfields);
 
 /* The CSV header line (no newline) and the stream of series.csv: NULL on
  * ranks other than 0. */

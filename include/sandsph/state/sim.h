@@ -44,7 +44,19 @@ struct sph_material {
   double K, G;          /* elastic moduli of the model */
   double rho0;
   double c_p;           /* P-wave speed sqrt((K + 4G/3)/rho0) */
+  int state0;           /* its model's first state slot (p->state[state0 + k]) */
 };
+
+/* The model state of particle i of material m, for update (st: at least
+ * m->model->nstate doubles), and back. */
+static inline void sim_state_get(const struct sph_material *m, const struct sph_particles *p,
+                                 size_t i, double *st) {
+  for (int k = 0; k < m->model->nstate; k++) st[k] = p->state[m->state0 + k][i];
+}
+static inline void sim_state_put(const struct sph_material *m, struct sph_particles *p, size_t i,
+                                 const double *st) {
+  for (int k = 0; k < m->model->nstate; k++) p->state[m->state0 + k][i] = st[k];
+}
 
 /* One neighbour of the halo: a rank (this one too, for a periodic image)
  * and the wrap under which its cells appear in this rank's ring (x of its

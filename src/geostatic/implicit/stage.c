@@ -42,6 +42,12 @@ static double apply_increment(struct sph_sim *s, const struct implicit_system *s
                               const double *du, const double *dsig) {
   struct sph_particles *p = &s->p;
   const struct sph_config *c = &s->cfg;
+  double nu[SPH_MAX_MATERIALS]; /* through the model, as the operator takes its moduli */
+  for (int m = 0; m < s->nmat; m++) {
+    struct constitutive_moduli el;
+    s->mat[m].model->moduli(&s->mat[m].par, &el);
+    nu[m] = el.poisson;
+  }
   double umax = 0.0;
   for (HYPRE_BigInt q = 0; q < sys->nsoil; q++) {
     const size_t i = sys->soil_local[q];
@@ -61,7 +67,7 @@ static double apply_increment(struct sph_sim *s, const struct implicit_system *s
     p->sig[S_XX][i] += dsig[3 * q];
     p->sig[S_YY][i] += dsig[3 * q + 1];
     p->sig[S_XY][i] += dsig[3 * q + 2];
-    p->sig[S_ZZ][i] += c->materials[p->material[i]].poisson * dsum; /* lam tr(deps) */
+    p->sig[S_ZZ][i] += nu[p->material[i]] * dsum; /* lam tr(deps) */
     p->rho[i] *= 1.0 - dsum / (2.0 * (mat->K + mat->G / 3.0)); /* continuity */
   }
   MPI_Allreduce(MPI_IN_PLACE, &umax, 1, MPI_DOUBLE, MPI_MAX, s->comm);

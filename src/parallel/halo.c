@@ -14,7 +14,8 @@
 #include "sandsph/sph/rates.h"
 
 /* tags: + wrap + 1 (a rank pair can have a link per wrap) */
-enum { tag_state = 110, tag_walls = 120, tag_values = 130, tag_count = 140, tag_record = 150 };
+enum { tag_state = 110, tag_walls = 120, tag_values = 130, tag_count = 140, tag_record = 150,
+       tag_migrate = 170 };
 /* A full record (migration, ghosts): every double array, then the
  * identity fields, all as doubles (exact for the integers used). */
 #define ID_COUNT(f, t) +1
@@ -83,49 +84,114 @@ static void set_owned_cells(struct sph_sim *s) {
   }
 }
 
-/* Sends the owned particles that left the rectangle to their owners. */
+/* The distinct ranks of the current links but this one, ascending: the
+ * neighbours, the same relation on both ends (links are symmetric). */
+static int neighbour_ranks(const struct sph_sim *s, int *nb) {
+  const struct sph_halo *h = &s->par.halo;
+  int n = 0;
+  for (int k = 0; k < h->nlinks; k++) {
+    const int r = h->link[k].rank;
+    if (r == s->rank) continue;
+    int at = n;
+    for (int q = 0; q < n; q++)
+      if (nb[q] >= r) { at = q; break; }
+    if (at < n && nb[at] == r) continue;
+    memmove(nb + at + 1, nb + at, (size_t)(n - at) * sizeof *nb);
+    nb[at] = r;
+    n++;
+  }
+  return n;
+}
+
+/* Sends the owned particles that left the rectangle to their owners. At a
+ * rebuild between re-splits a particle has moved less than skin/2 since the
+ * last one, so its new owner is a neighbour: counts and records go to the
+ * neighbours only (no message to every rank, which at 1 024 ranks was most
+ * of a rebuild, docs/parallel.md). Where any rank has a particle for a
+ * rank that is not its neighbour (the first split, a re-split), all ranks
+ * take the all-to-all path; one MAX reduction decides, the same on all. */
 static void migrate(struct sph_sim *s) {
   struct sph_particles *p = &s->p;
   const int nr = s->nranks, rs = record_size(p);
-  int *scount = sph_calloc(nr, sizeof(int)), *rcount = sph_calloc(nr, sizeof(int));
-  int *sdisp = sph_calloc(nr + 1, sizeof(int)), *rdisp = sph_calloc(nr + 1, sizeof(int));
   int *dest = sph_malloc((p->n + 1) * sizeof(int));
+  int *nb = sph_malloc(((size_t)s->par.halo.nlinks + 1) * sizeof(int));
+  const int nn = neighbour_ranks(s, nb);
+  int far = 0;
   for (size_t i = 0; i < p->n; i++) {
     int col, row;
     cell_of(s, i, &col, &row);
     const int r = decomposition_owner(&s->par.dec, col, row);
     dest[i] = r;
-    if (r != s->rank) scount[r]++;
+    if (r != s->rank && !far) {
+      far = 1;
+      for (int q = 0; q < nn; q++)
+        if (nb[q] == r) { far = 0; break; }
+    }
   }
-  MPI_Alltoall(scount, 1, MPI_INT, rcount, 1, MPI_INT, s->comm);
-  for (int r = 0; r < nr; r++) {
-    sdisp[r + 1] = sdisp[r] + scount[r] * rs;
-    rdisp[r + 1] = rdisp[r] + rcount[r] * rs;
+  MPI_Allreduce(MPI_IN_PLACE, &far, 1, MPI_INT, MPI_MAX, s->comm);
+  /* the peers: every rank, or the neighbours; slot[r] = r's place among them */
+  const int np = far ? nr : nn;
+  int *peer = sph_malloc(((size_t)np + 1) * sizeof(int));
+  int *slot = sph_malloc((size_t)nr * sizeof(int));
+  for (int r = 0; r < nr; r++) slot[r] = -1;
+  for (int q = 0; q < np; q++) {
+    peer[q] = far ? q : nb[q];
+    slot[peer[q]] = q;
   }
-  double *sbuf = sph_malloc((sdisp[nr] + 1) * sizeof(double));
-  double *rbuf = sph_malloc((rdisp[nr] + 1) * sizeof(double));
-  int *fill = sph_calloc(nr, sizeof(int));
+  int *scount = sph_calloc((size_t)np + 1, sizeof(int)), *rcount = sph_calloc((size_t)np + 1, sizeof(int));
+  int *sdisp = sph_calloc((size_t)np + 2, sizeof(int)), *rdisp = sph_calloc((size_t)np + 2, sizeof(int));
+  for (size_t i = 0; i < p->n; i++)
+    if (dest[i] != s->rank) scount[slot[dest[i]]]++;
+  MPI_Request *req = sph_malloc((2 * (size_t)np + 1) * sizeof *req);
+  int nreq = 0;
+  if (far) {
+    MPI_Alltoall(scount, 1, MPI_INT, rcount, 1, MPI_INT, s->comm);
+  } else {
+    for (int q = 0; q < np; q++) {
+      MPI_Irecv(&rcount[q], 1, MPI_INT, peer[q], tag_migrate, s->comm, &req[nreq++]);
+      MPI_Isend(&scount[q], 1, MPI_INT, peer[q], tag_migrate, s->comm, &req[nreq++]);
+    }
+    MPI_Waitall(nreq, req, MPI_STATUSES_IGNORE);
+  }
+  for (int q = 0; q < np; q++) {
+    sdisp[q + 1] = sdisp[q] + scount[q] * rs;
+    rdisp[q + 1] = rdisp[q] + rcount[q] * rs;
+  }
+  double *sbuf = sph_malloc(((size_t)sdisp[np] + 1) * sizeof(double));
+  double *rbuf = sph_malloc(((size_t)rdisp[np] + 1) * sizeof(double));
+  int *fill = sph_calloc((size_t)np + 1, sizeof(int));
   size_t keep = 0;
   for (size_t i = 0; i < p->n; i++) {
     if (dest[i] != s->rank) {
-      pack_record(p, i, sbuf + sdisp[dest[i]] + (size_t)fill[dest[i]] * rs);
-      fill[dest[i]]++;
+      const int q = slot[dest[i]];
+      pack_record(p, i, sbuf + sdisp[q] + (size_t)fill[q] * rs);
+      fill[q]++;
     } else {
       if (keep != i) particles_copy(p, keep, i);
       keep++;
     }
   }
   p->n = keep;
-  for (int r = 0; r < nr; r++) {
-    scount[r] *= rs;
-    rcount[r] *= rs;
+  for (int q = 0; q < np; q++) {
+    scount[q] *= rs;
+    rcount[q] *= rs;
   }
-  MPI_Alltoallv(sbuf, scount, sdisp, MPI_DOUBLE, rbuf, rcount, rdisp, MPI_DOUBLE,
-                s->comm);
-  for (int k = 0; k < rdisp[nr] / rs; k++) unpack_record(p, rbuf + (size_t)k * rs);
-  s->par.migrated += rdisp[nr] / rs;
-  free(scount); free(rcount); free(sdisp); free(rdisp); free(dest);
-  free(sbuf); free(rbuf); free(fill);
+  if (far) {
+    MPI_Alltoallv(sbuf, scount, sdisp, MPI_DOUBLE, rbuf, rcount, rdisp, MPI_DOUBLE, s->comm);
+  } else {
+    nreq = 0;
+    for (int q = 0; q < np; q++) {
+      MPI_Irecv(rbuf + rdisp[q], rcount[q], MPI_DOUBLE, peer[q], tag_migrate + 1, s->comm,
+                &req[nreq++]);
+      MPI_Isend(sbuf + sdisp[q], scount[q], MPI_DOUBLE, peer[q], tag_migrate + 1, s->comm,
+                &req[nreq++]);
+    }
+    MPI_Waitall(nreq, req, MPI_STATUSES_IGNORE);
+  }
+  for (int k = 0; k < rdisp[np] / rs; k++) unpack_record(p, rbuf + (size_t)k * rs);
+  s->par.migrated += rdisp[np] / rs;
+  free(scount); free(rcount); free(sdisp); free(rdisp); free(dest); free(nb);
+  free(peer); free(slot); free(req); free(sbuf); free(rbuf); free(fill);
 }
 
 /* The cells of rank `from`'s rectangle that, shifted by wrap * ncx

@@ -24,3 +24,8 @@ test('analysis-extension-scenes', python3,
 test('analysis-installed-summary', python3,
      args: [files('check_installed_summary.py'), meson.project_build_root(), sandsph_exe],
      env: analysis_env, suite: 'analysis', timeout: 120, is_parallel: false)
+# issue 29: the thrust band-width measure of benchmarks/accuracy/band_width.py
+# on synthetic Gaussian bands of known FWHM (the runs are not needed)
+test('analysis-band-width', python3,
+     args: [files('../../benchmarks/accuracy/band_width.py'), '--selftest'],
+     env: analysis_env, suite: 'analysis', timeout: 60)

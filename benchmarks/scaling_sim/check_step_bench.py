@@ -27,7 +27,7 @@ from scenelib import Report  # noqa: E402
 
 HEADER = ["rank", "ranks", "threads", "particles", "s_per_step", "compute", "halo", "rebuild",
           "steps", "rebuilds", "cpu_s_per_step",
-          "setup_s", "columns", "rebuild_call_s", "ranks_y"]
+          "setup_s", "columns", "rebuild_call_s", "ranks_y", "reduction"]
 PARTICLES_1250UM = 17072  # sandsph check benchmarks/strong_scaling/spoint_double.ini
 
 

@@ -12,7 +12,7 @@
  * the step timers, then times M steps (default 10) between two barriers.
  * Rank 0 writes one CSV row per rank (stdout, or FILE):
  *   rank,ranks,threads,particles,s_per_step,compute,halo,rebuild,steps,rebuilds,cpu_s_per_step,
- *   setup_s,columns,rebuild_call_s,ranks_y
+ *   setup_s,columns,rebuild_call_s,ranks_y,reduction
  * particles: the rank's owned ones after the timed steps; s_per_step: the
  * rank's MPI_Wtime between the barriers / M; compute, halo, rebuild: the
  * step's phase timers (s->timers) per step; cpu_s_per_step: the process's
@@ -22,6 +22,8 @@
  * scene_setup (every rank builds the global scene and keeps its columns);
  * columns: the cell columns of the domain; ranks_y: the ranks along y of
  * the decomposition ([parallel] ranks_y, or its automatic choice);
+ * reduction: the step's Allreduce per step (the wait for the slowest
+ * rank included);
  * rebuild_call_s: one neighbour rebuild (halo_rebuild: migration, sort,
  * lists) called after the timed steps, between barriers, as the step calls
  * it when the particles have moved half the skin (every ~300 steps in a
@@ -40,8 +42,8 @@
 #include "sandsph/parallel/step.h"
 #include "sandsph/scene/setup.h"
 
-enum { NCOL = 10 }; /* particles, s_per_step, compute, halo, rebuild, steps, rebuilds, cpu, setup,
-                     * rebuild call */
+enum { NCOL = 11 }; /* particles, s_per_step, compute, halo, rebuild, steps, rebuilds, cpu, setup,
+                     * rebuild call, reduction */
 
 static double cpu_now(void) {
   struct timespec ts;
@@ -145,7 +147,8 @@ int main(int argc, char **argv) {
                             (double)(rebuilds1 - rebuilds0),
                             (c1 - c0) / steps,
                             setup_s,
-                            rebuild_call_s};
+                            rebuild_call_s,
+                            s->timers.reduction / steps};
   double *all = s->rank == 0 ? malloc((size_t)s->nranks * NCOL * sizeof *all) : NULL;
   MPI_Gather(row, NCOL, MPI_DOUBLE, all, NCOL, MPI_DOUBLE, 0, s->comm);
   int rc = 0;
@@ -156,12 +159,12 @@ int main(int argc, char **argv) {
       rc = 1;
     } else {
       fprintf(f, "rank,ranks,threads,particles,s_per_step,compute,halo,rebuild,steps,rebuilds,"
-                 "cpu_s_per_step,setup_s,columns,rebuild_call_s,ranks_y\n");
+                 "cpu_s_per_step,setup_s,columns,rebuild_call_s,ranks_y,reduction\n");
       for (int r = 0; r < s->nranks; r++) {
         const double *v = all + (size_t)r * NCOL;
-        fprintf(f, "%d,%d,%d,%.0f,%.9e,%.9e,%.9e,%.9e,%.0f,%.0f,%.9e,%.6e,%d,%.6e,%d\n", r,
+        fprintf(f, "%d,%d,%d,%.0f,%.9e,%.9e,%.9e,%.9e,%.0f,%.0f,%.9e,%.6e,%d,%.6e,%d,%.9e\n", r,
                 s->nranks, nthreads, v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8],
-                s->grid.ncx, v[9], s->par.dec.py);
+                s->grid.ncx, v[9], s->par.dec.py, v[10]);
       }
       if (f != stdout) fclose(f);
     }

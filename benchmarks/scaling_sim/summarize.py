@@ -45,6 +45,7 @@ def load(path):
         "setup_s": max(r["setup_s"] for r in rows),
         "columns": int(rows[0]["columns"]),
         "ranks_y": int(rows[0].get("ranks_y", 1)),
+        "reduction_max": max(r.get("reduction", float("nan")) for r in rows),
         "imbalance": max(comp) / (sum(comp) / n),
     }
 
@@ -70,7 +71,7 @@ def write(path, rows, cols):
 
 
 PHASES = ["compute_max", "compute_mean", "halo_max", "halo_mean", "imbalance", "rebuild_in_step",
-          "rebuild_call_s", "s_per_step_amortized", "efficiency_amortized", "setup_s", "columns", "ranks_y"]
+          "rebuild_call_s", "s_per_step_amortized", "efficiency_amortized", "setup_s", "columns", "ranks_y", "reduction_max"]
 
 
 def scaling(runs, weak):

@@ -16,7 +16,7 @@ module_uses = {
   'state': ['core', 'kernel', 'constitutive', 'config'],
   'walls': ['core', 'kernel', 'state'],
   'sph': ['core', 'kernel', 'state'],
-  'time': ['core', 'constitutive', 'config', 'state'],
+  'time': ['core', 'constitutive', 'config', 'state', 'sph'],
   'parallel': ['core', 'state', 'walls', 'sph', 'time'],
   'process': ['core', 'config', 'state', 'parallel'],
   'scene': ['core', 'config', 'state', 'walls', 'time', 'parallel', 'process'],

@@ -1,8 +1,10 @@
 /* Gray-Monaghan artificial stress R (tension instability): per particle
- * from its principal stresses; the pair term is in rates.c. */
+ * from its principal stresses (the D = 2 material-point operation,
+ * sph/material_point_dim.h); the pair term is in rates.c. */
 #include <math.h>
 
 #include "sandsph/core/omp_loop.h"
+#include "sandsph/sph/material_point.h"
 #include "sandsph/sph/rates.h"
 
 /* Gray-Monaghan R from the stress of the particles [begin, end): for a
@@ -14,16 +16,12 @@ void artificial_stress_compute(struct sph_sim *s, size_t begin, size_t end) {
   if (!s->cfg.artificial_stress) return;
   SPH_PARALLEL_FOR("omp parallel for schedule(static)",
   for (size_t i = begin; i < end; i++) {
-    double sxx = p->sig[S_XX][i], syy = p->sig[S_YY][i], sxy = p->sig[S_XY][i];
-    double c = 0.5 * (sxx + syy), d = 0.5 * (sxx - syy);
-    double r = sqrt(d * d + sxy * sxy);
-    double s1 = c + r, s2 = c - r;
-    double th = 0.5 * atan2(2.0 * sxy, sxx - syy);
-    double ct = cos(th), st = sin(th);
-    double ir2 = 1.0 / (p->rho[i] * p->rho[i]);
-    double R1 = s1 > 0 ? -eps * s1 * ir2 : 0.0, R2 = s2 > 0 ? -eps * s2 * ir2 : 0.0;
-    p->as[0][i] = ct * ct * R1 + st * st * R2;
-    p->as[1][i] = st * st * R1 + ct * ct * R2;
-    p->as[2][i] = ct * st * (R1 - R2);
+    const double sig[6] = {p->sig[0][i], p->sig[1][i], p->sig[2][i],
+                           p->sig[3][i], p->sig[4][i], p->sig[5][i]};
+    double R[6];
+    mp_artificial_stress_2d(sig, p->rho[i], eps, R);
+    p->as[0][i] = R[S_XX];
+    p->as[1][i] = R[S_YY];
+    p->as[2][i] = R[S_XY];
   });
 }

@@ -8,6 +8,7 @@
 
 #include "sandsph/core/lanes.h"
 #include "sandsph/core/nlist.h"
+#include "sandsph/sph/material_point.h"
 #include "sandsph/sph/rates.h"
 
 _Static_assert(SPH_PD_USED <= SPH_PD_N && SPH_PD_N % 8 == 0,
@@ -36,23 +37,18 @@ struct rates_out {
   double ax, ay, vxi, vyi, rhoi;
 };
 
-/* Particle i's rates from its sums. */
+/* Particle i's rates from its sums: the correction and the trace are
+ * the D = 2 material-point operations (sph/material_point_dim.h). */
 static inline __attribute__((always_inline)) void
 rates_finish(const struct rates_ctx *c, size_t i, const struct rates_out *a) {
   struct sph_particles *p = c->p;
-  double l00 = a->l00, l01 = a->l01, l10 = a->l10, l11 = a->l11;
+  double l[2][2] = {{a->l00, a->l01}, {a->l10, a->l11}};
   if (c->bonet_lok) { /* l <- l M^-1, skipped where M is near singular */
-    const double m00 = a->m00, m01 = a->m01, m10 = a->m10, m11 = a->m11;
-    const double det = m00 * m11 - m01 * m10;
-    if (fabs(det) > 0.25) {
-      const double i00 = m11 / det, i01 = -m01 / det, i10 = -m10 / det, i11 = m00 / det;
-      const double n00 = l00 * i00 + l01 * i10, n01 = l00 * i01 + l01 * i11;
-      const double n10 = l10 * i00 + l11 * i10, n11 = l10 * i01 + l11 * i11;
-      l00 = n00; l01 = n01; l10 = n10; l11 = n11;
-    }
+    const double m[2][2] = {{a->m00, a->m01}, {a->m10, a->m11}};
+    mp_bonet_lok_2d(l, m);
   }
-  p->l[0][i] = l00; p->l[1][i] = l01; p->l[2][i] = l10; p->l[3][i] = l11;
-  p->drho[i] = -a->rhoi * (l00 + l11);
+  p->l[0][i] = l[0][0]; p->l[1][i] = l[0][1]; p->l[2][i] = l[1][0]; p->l[3][i] = l[1][1];
+  p->drho[i] = -a->rhoi * mp_trace_2d((const double(*)[2])l);
   p->a[0][i] = a->ax + c->gx - c->damp * a->vxi;
   p->a[1][i] = a->ay + c->gy - c->damp * a->vyi;
 }

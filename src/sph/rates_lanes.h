@@ -10,7 +10,10 @@
  * instance named by RATES_SCALAR_SFX. Every lane sums its own neighbours in
  * its own list order with the same operations; a lane's term is masked
  * off where the scalar loop returns early or skips it (lane_any tests let
- * W = 1 branch as before). */
+ * W = 1 branch as before). The material-point terms of a pair are the
+ * D = 2 instance of sph/material_point_dim.h (W = 1: material_point.h's
+ * mp_*_2d; W = 8: its lane8 instance mp_*_2d8); here the geometry, the
+ * kernel and the wall and contact penalties. */
 #include "sandsph/core/omp_loop.h"
 #define RATES_CAT_(a, b) a##_##b
 #define RATES_CAT(a, b) RATES_CAT_(a, b)
@@ -18,9 +21,12 @@
 #if RATES_W == 1
 #define RL double
 #define RM int
+#define RMP(name) name##_2d /* sph/material_point.h */
 #else
 #define RL lane8
 #define RM lmask8
+#define RMP(name) name##_2d8
+#include "sandsph/sph/material_point_lane8.h"
 #endif
 
 /* A lane's own values (particle i). */
@@ -29,7 +35,7 @@ struct RFN(rates_own) {
 };
 /* A lane's sums over its neighbours. */
 struct RFN(rates_sum) {
-  RL l00, l01, l10, l11, m00, m01, m10, m11, ax, ay;
+  RL l[2][2], m[2][2], a[2];
 };
 
 /* The term of neighbours j[0 .. W) (j != i) in the lanes `live`. */
@@ -45,51 +51,41 @@ RFN(rates_pair)(const struct rates_ctx *c, const struct RFN(rates_own) *a,
   if (!lane_any(m)) return;
   const RL r = lane_sqrt(r2);
   const RL F = kernel_f_lanes(kt, c->k, r);
-  const RL gwx = F * dx, gwy = F * dy;
+  const RL xab[2] = {dx, dy}, gw[2] = {F * dx, F * dy};
   const RL mj = f[PD_M], rhoj = f[PD_RHO], Vj = f[PD_V];
   const RM wall = lane_ne(f[PD_WALL], 0.0);
-  const RL dvx = f[PD_VX] - a->vxi, dvy = f[PD_VY] - a->vyi;
-  s->l00 = lane_add_if(m, s->l00, Vj * dvx * gwx);
-  s->l01 = lane_add_if(m, s->l01, Vj * dvx * gwy);
-  s->l10 = lane_add_if(m, s->l10, Vj * dvy * gwx);
-  s->l11 = lane_add_if(m, s->l11, Vj * dvy * gwy);
-  s->m00 = lane_sub_if(m, s->m00, Vj * dx * gwx);
-  s->m01 = lane_sub_if(m, s->m01, Vj * dx * gwy);
-  s->m10 = lane_sub_if(m, s->m10, Vj * dy * gwx);
-  s->m11 = lane_sub_if(m, s->m11, Vj * dy * gwy);
-  RL Txx = a->Sxx + f[PD_SXX];
-  RL Tyy = a->Syy + f[PD_SYY];
-  RL Txy = a->Sxy + f[PD_SXY];
-  const RL vdotx = -(dvx * dx + dvy * dy); /* v_ab . x_ab */
-  const RM mav = m & lane_lt(vdotx, 0.0);
-  if (lane_any(mav)) {
-    const RL mu = c->h * vdotx / (r2 + c->eta2);
-    const RL cj = lane_select(wall, a->ci, f[PD_CP]);
-    const double k_av = -c->av_a * 0.5;
-    const RL Pi = (k_av * (a->ci + cj) * mu + c->av_b * mu * mu) / (0.5 * (a->rhoi + rhoj));
-    Txx = lane_sub_if(mav, Txx, Pi);
-    Tyy = lane_sub_if(mav, Tyy, Pi);
-  }
+  const RL dv[2] = {f[PD_VX] - a->vxi, f[PD_VY] - a->vyi};
+  /* the D = 2 material-point pair terms (sph/material_point_dim.h) */
+  RMP(mp_grad_pair)(s->l, s->m, m, Vj, dv, xab, gw);
+  RL T[6], Si[6], Sj[6];
+  Si[S_XX] = a->Sxx; Si[S_YY] = a->Syy; Si[S_XY] = a->Sxy;
+  Sj[S_XX] = f[PD_SXX]; Sj[S_YY] = f[PD_SYY]; Sj[S_XY] = f[PD_SXY];
+  RMP(mp_pair_stress)(T, Si, Sj);
+  const struct mp_av av = {c->h, c->eta2, c->av_a, c->av_b};
+  const RL cj = lane_select(wall, a->ci, f[PD_CP]);
+  RMP(mp_viscosity)(T, &av, m, RMP(mp_vdotx)(dv, xab), r2, a->ci, cj, a->rhoi, rhoj);
   if (art) {
     const RL fa = lane_pow(kernel_w_lanes(kt, c->k, r) / c->w_dx, c->as_n);
-    Txx = Txx + (a->Rxi + lane_gather(m, c->p->as[0], j)) * fa;
-    Tyy = Tyy + (a->Ryi + lane_gather(m, c->p->as[1], j)) * fa;
-    Txy = Txy + (a->Rxyi + lane_gather(m, c->p->as[2], j)) * fa;
+    RL Ri[6], Rj[6];
+    Ri[S_XX] = a->Rxi; Ri[S_YY] = a->Ryi; Ri[S_XY] = a->Rxyi;
+    Rj[S_XX] = lane_gather(m, c->p->as[0], j);
+    Rj[S_YY] = lane_gather(m, c->p->as[1], j);
+    Rj[S_XY] = lane_gather(m, c->p->as[2], j);
+    RMP(mp_artificial_pair)(T, Ri, Rj, fa);
   }
-  s->ax = lane_add_if(m, s->ax, mj * (Txx * gwx + Txy * gwy));
-  s->ay = lane_add_if(m, s->ay, mj * (Txy * gwx + Tyy * gwy));
+  RMP(mp_momentum_pair)(s->a, m, mj, T, gw);
   const RM mrep = m & wall & lane_lt(r2, c->rep_r02);
   if (c->rep && lane_any(mrep)) {
     const RL t = 1.0 - r / c->rep_r0, fr = c->rep_k * t * t / r;
-    s->ax = lane_add_if(mrep, s->ax, fr * dx);
-    s->ay = lane_add_if(mrep, s->ay, fr * dy);
+    s->a[0] = lane_add_if(mrep, s->a[0], fr * dx);
+    s->a[1] = lane_add_if(mrep, s->a[1], fr * dy);
   }
   if (c->con) {
     const RM mcon = lane_andnot(m, wall) & lane_lt(r2, c->con_r02) & lane_gt(r2, 0.0);
     if (lane_any(mcon)) {
       const RL t = 1.0 - r / c->con_r0, fc = c->con_k * t * t / r;
-      s->ax = lane_add_if(mcon, s->ax, fc * dx);
-      s->ay = lane_add_if(mcon, s->ay, fc * dy);
+      s->a[0] = lane_add_if(mcon, s->a[0], fc * dx);
+      s->a[1] = lane_add_if(mcon, s->a[1], fc * dy);
     }
   }
 }
@@ -126,8 +122,9 @@ RFN(rates_one)(const struct rates_ctx *c, size_t i, const int kt, const int art)
           RFN(rates_pair)(c, &a, &u, &jj, 1, kt, art);
         }
   }
-  const struct rates_out o = {u.l00, u.l01, u.l10, u.l11, u.m00, u.m01, u.m10, u.m11,
-                              u.ax,  u.ay,  a.vxi, a.vyi, a.rhoi};
+  const struct rates_out o = {u.l[0][0], u.l[0][1], u.l[1][0], u.l[1][1],
+                              u.m[0][0], u.m[0][1], u.m[1][0], u.m[1][1],
+                              u.a[0],    u.a[1],    a.vxi,     a.vyi,     a.rhoi};
   rates_finish(c, i, &o);
 }
 #else
@@ -147,14 +144,15 @@ RFN(rates_group)(const struct rates_ctx *c, size_t g, const int kt) {
       .xi = fi[PD_X], .yi = fi[PD_Y], .vxi = fi[PD_VX], .vyi = fi[PD_VY],
       .rhoi = fi[PD_RHO], .Sxx = fi[PD_SXX], .Syy = fi[PD_SYY], .Sxy = fi[PD_SXY],
       .ci = fi[PD_CP], .Rxi = zero, .Ryi = zero, .Rxyi = zero};
-  struct RFN(rates_sum) u = {zero, zero, zero, zero, zero, zero, zero, zero, zero, zero};
+  struct RFN(rates_sum) u = {{{zero, zero}, {zero, zero}}, {{zero, zero}, {zero, zero}}, {zero, zero}};
   for (size_t row = gr->row[g]; row < gr->row[g + 1]; row++)
     RFN(rates_pair)(c, &a, &u, gr->j + (size_t)NLIST_LANES * row, live, kt, 0);
   for (int l = 0; l < SPH_LANES; l++) {
     if (gi[l] == pad) continue;
-    const struct rates_out o = {u.l00[l], u.l01[l], u.l10[l], u.l11[l], u.m00[l],
-                                u.m01[l], u.m10[l], u.m11[l], u.ax[l],  u.ay[l],
-                                a.vxi[l], a.vyi[l], a.rhoi[l]};
+    const struct rates_out o = {u.l[0][0][l], u.l[0][1][l], u.l[1][0][l], u.l[1][1][l],
+                                u.m[0][0][l], u.m[0][1][l], u.m[1][0][l], u.m[1][1][l],
+                                u.a[0][l],    u.a[1][l],    a.vxi[l],     a.vyi[l],
+                                a.rhoi[l]};
     rates_finish(c, gi[l], &o);
   }
 }
@@ -201,6 +199,7 @@ void RFN(rates_groups)(const struct rates_ctx *c, size_t g0, size_t g1, size_t b
 
 #undef RL
 #undef RM
+#undef RMP
 #undef RFN
 #undef RATES_CAT
 #undef RATES_CAT_

@@ -7,17 +7,25 @@
  * lanes `lanes` of i0 .. i0 + W - 1, all of material m, and returns the
  * wall contacts. A lane inside a box wall takes the scalar wall_contact
  * (as the scalar update does: it tests the same); the model's update8 of
- * this variant where it has one, else its update lane by lane. */
+ * this variant where it has one, else its update lane by lane. The strain
+ * and spin increments and the Jaumann rotation: the D = 2 instance of
+ * sph/material_point_dim.h (mp_*_2d at W = 1, its lane8 instance mp_*_2d8
+ * at W = 8). */
+#include "sandsph/sph/material_point.h"
+
 #define ADV_CAT_(a, b) a##_##b
 #define ADV_CAT(a, b) ADV_CAT_(a, b)
 #if ADV_W == 1
 #define AL double
 #define AM int
 #define lane_load lane1_load
+#define ADV_MP(name) name##_2d /* sph/material_point.h */
 #else
 #define AL lane8
 #define AM lmask8
 #define lane_load lane8_load
+#define ADV_MP(name) name##_2d8
+#include "sandsph/sph/material_point_lane8.h"
 #endif
 
 static inline __attribute__((always_inline)) long
@@ -55,10 +63,12 @@ ADV_CAT(advance, ADV_SFX)(struct sph_sim *s, size_t i0, const AM lanes,
   lane_store_if(lanes, p->rho + i0, rho);
   const AL l00 = lane_load(p->l[0] + i0), l01 = lane_load(p->l[1] + i0);
   const AL l10 = lane_load(p->l[2] + i0), l11 = lane_load(p->l[3] + i0);
-  /* the model's update on arrays [component][lane] */
+  /* the model's update on arrays [component][lane]; the strain and spin
+   * increments and the rotation: the D = 2 material-point operations */
   double sig[6][ADV_W], deps[6][ADV_W], dep[ADV_W];
-  const AL zero = lane_splat_as(l00, 0.0);
-  const AL de[6] = {dt * l00, dt * l11, zero, dt * 0.5 * (l01 + l10), zero, zero};
+  const AL l[2][2] = {{l00, l01}, {l10, l11}};
+  AL de[6], w[3];
+  ADV_MP(mp_strain_spin)(l, dt, de, w);
   for (int q = 0; q < 6; q++) {
     __builtin_memcpy(deps[q], &de[q], sizeof de[q]);
     __builtin_memcpy(sig[q], p->sig[q] + i0, sizeof de[q]);
@@ -82,21 +92,11 @@ ADV_CAT(advance, ADV_SFX)(struct sph_sim *s, size_t i0, const AM lanes,
       for (int q = 0; q < 6; q++) sig[q][l] = sl[q];
     }
   }
-  /* Jaumann: sigma += dt (w sigma - sigma w), w_xy = (l_xy - l_yx)/2 */
-  const AL w = 0.5 * (l01 - l10) * dt;
-  AL sxx, syy, sxy;
-  __builtin_memcpy(&sxx, sig[S_XX], sizeof sxx);
-  __builtin_memcpy(&syy, sig[S_YY], sizeof syy);
-  __builtin_memcpy(&sxy, sig[S_XY], sizeof sxy);
-  const AL nxx = sxx + 2.0 * w * sxy, nyy = syy - 2.0 * w * sxy, nxy = sxy + w * (syy - sxx);
-  __builtin_memcpy(sig[S_XX], &nxx, sizeof nxx);
-  __builtin_memcpy(sig[S_YY], &nyy, sizeof nyy);
-  __builtin_memcpy(sig[S_XY], &nxy, sizeof nxy);
-  for (int q = 0; q < 6; q++) {
-    AL v;
-    __builtin_memcpy(&v, sig[q], sizeof v);
-    lane_store_if(lanes, p->sig[q] + i0, v);
-  }
+  /* Jaumann: sigma += w sigma - sigma w (the spin increment w) */
+  AL sg[6];
+  for (int q = 0; q < 6; q++) __builtin_memcpy(&sg[q], sig[q], sizeof sg[q]);
+  ADV_MP(mp_jaumann)(sg, w);
+  for (int q = 0; q < 6; q++) lane_store_if(lanes, p->sig[q] + i0, sg[q]);
   AL dp;
   __builtin_memcpy(&dp, dep, sizeof dp);
   lane_store_if(lanes, p->eps_p + i0, lane_load(p->eps_p + i0) + dp);
@@ -107,5 +107,6 @@ ADV_CAT(advance, ADV_SFX)(struct sph_sim *s, size_t i0, const AM lanes,
 #undef AL
 #undef AM
 #undef lane_load
+#undef ADV_MP
 #undef ADV_CAT
 #undef ADV_CAT_

@@ -1,6 +1,8 @@
 /* Unit test of the dimension-generic material-point operations
  * (include/sandsph/sph/material_point_dim.h, issue 28 items 1-2):
- * (a) the D = 2 instance gives the bits of today's 2-D code: the rates
+ * (a) the D = 2 instance (which the 2-D solver now calls: the bits against
+ *     the hand-written 2-D code it replaced are compare_builds') gives
+ *     the solver's bits around it: the rates
  *     (sph_rates_compute, the cell walk, Bonet-Lok, viscosity and
  *     artificial stress on a jittered patch of soil over a wall, both
  *     kernels), the artificial stress R (artificial_stress_compute) and
@@ -45,16 +47,8 @@
 #include "sandsph/walls/conditions.h"
 #include "sandsph/walls/walls.h"
 
-/* the lane instance a vector loop would use (portable lanes in this file) */
-#define MP_D 3
-#define MP_SFX 3d8
-#define MP_L lane8
-#define MP_M lmask8
-#include "sandsph/sph/material_point_dim.h"
-#undef MP_D
-#undef MP_SFX
-#undef MP_L
-#undef MP_M
+/* the lane instance a vector loop uses (portable lanes in this file) */
+#include "sandsph/sph/material_point_lane8.h"
 
 static int failures = 0;
 static void check(int ok, const char *what, double value, double tol) {

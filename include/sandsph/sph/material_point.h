@@ -3,9 +3,10 @@
  * and its Bonet-Lok correction, strain and spin, the Jaumann rotation, the
  * pair stress with Monaghan viscosity and Gray-Monaghan artificial
  * stress, the momentum term. The scalar instances, on doubles:
- * name_2d and name_3d (e.g. mp_bonet_lok_2d, mp_jaumann_3d). A loop over
- * lanes instantiates material_point_dim.h itself with MP_L = lane8. Used
- * by tests/unit/test_material_point.c only, not yet by the solver. */
+ * name_2d and name_3d (e.g. mp_bonet_lok_2d, mp_jaumann_3d); on lane8,
+ * for a loop over lanes, material_point_lane8.h (mp_*_2d8, mp_*_3d8). The
+ * 2-D solver's rates, artificial stress and update call the D = 2
+ * instance (material_point_dim.h's top comment says where). */
 #ifndef SANDSPH_SPH_MATERIAL_POINT_H
 #define SANDSPH_SPH_MATERIAL_POINT_H
 

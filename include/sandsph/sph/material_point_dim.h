@@ -9,18 +9,22 @@
  * The dimension is a compile-time constant: loops over D unroll and the
  * 3-D terms are #if blocks, so no pair tests the dimension.
  *
- * Used now: tests/unit/test_material_point.c only (the D = 2 instance is
- * checked bit for bit against sph/rates_lanes.h, time/advance_lanes.h and
- * sph/artificial_stress.c, the D = 3 one against rigid rotations, linear
- * fields and the Drucker-Prager element tests). Not yet wired into the
- * solver. What remains for issue 28 item 1: make rates_lanes.h and
- * advance_lanes.h call these (their D = 2 bits are those of today's code,
- * which the test proves), give the pair record z, v_z, S_zz, S_yz, S_xz,
- * the particles l[9], as[6] and a z coordinate in the loops, and
- * instantiate the rates and the integrator for D = 3 beside D = 2. Not
- * here: the wall-repulsion and soil-contact penalties of rates_lanes.h
- * (along x_ab, the same in any D) and the continuity / acceleration
- * finish beyond mp_trace (g, damping).
+ * Used by the 2-D solver (the D = 2 instance; a change here changes both
+ * dimensions): sph/rates_lanes.h (mp_grad_pair, mp_vdotx,
+ * mp_pair_stress, mp_viscosity, mp_artificial_pair, mp_momentum_pair, at
+ * W = 1 and on lane8), sph/rates_internal.h (mp_bonet_lok, mp_trace),
+ * sph/artificial_stress.c (mp_artificial_stress), time/advance_lanes.h
+ * (mp_strain_spin, mp_jaumann, at W = 1 and on lane8); bit-identical to
+ * the 2-D code they replaced (compare_builds). Checked by
+ * tests/unit/test_material_point.c (the D = 2 instance against the
+ * solver, the D = 3 one against rigid rotations, linear fields and the
+ * Drucker-Prager element tests). What remains for issue 28 item 1: give
+ * the pair record z, v_z, S_zz, S_yz, S_xz, the particles l[9], as[6]
+ * and a z coordinate in the loops, and instantiate the rates and the
+ * integrator for D = 3 beside D = 2. Not here: the pair geometry (x_ab,
+ * r, the kernel), the wall-repulsion and soil-contact penalties of
+ * rates_lanes.h (along x_ab, the same in any D) and the continuity /
+ * acceleration finish beyond mp_trace (g, damping).
  *
  * Conventions (docs/theory.md): tension positive; x_ab = x_a - x_b,
  * dv = v_b - v_a, gradW = F(r) x_ab; l_ij = dv_i/dx_j stored as l[i][j];
@@ -70,11 +74,10 @@ struct mp_av {
 static inline __attribute__((always_inline)) void
 MPFN(mp_grad_pair)(MP_L l[MP_D][MP_D], MP_L m[MP_D][MP_D], const MP_M on, const MP_L Vj,
                    const MP_L dv[MP_D], const MP_L dx[MP_D], const MP_L gw[MP_D]) {
+  for (int i = 0; i < MP_D; i++) /* l, then m: the 2-D loop's order (register use) */
+    for (int j = 0; j < MP_D; j++) l[i][j] = lane_add_if(on, l[i][j], Vj * dv[i] * gw[j]);
   for (int i = 0; i < MP_D; i++)
-    for (int j = 0; j < MP_D; j++) {
-      l[i][j] = lane_add_if(on, l[i][j], Vj * dv[i] * gw[j]);
-      m[i][j] = lane_sub_if(on, m[i][j], Vj * dx[i] * gw[j]);
-    }
+    for (int j = 0; j < MP_D; j++) m[i][j] = lane_sub_if(on, m[i][j], Vj * dx[i] * gw[j]);
 }
 
 /* Bonet-Lok: l <- l M^-1 where |det M| > 0.25 (the 2-D code's guard, an

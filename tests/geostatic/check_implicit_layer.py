@@ -2,7 +2,8 @@
 
 The implicit stage solves the discrete elastic equilibrium of the explicit
 SPH scheme, so right after it: sigma_yy = rho g depth and sigma_xx/sigma_yy
-= nu/(1-nu) away from the walls and the free surface, the explicit scheme
+= nu/(1-nu) away from the walls and the free surface (and sigma_zz =
+nu (sigma_xx + sigma_yy), plane strain), the explicit scheme
 starts at rest (tiny residual acceleration, nothing moves in 200 push
 steps), and 1 and 2 ranks give the same stresses to the solver tolerance.
 
@@ -43,6 +44,12 @@ for h_ratio, tol in ((1.5, 0.01), (1.3, 0.035)):
               "particles" % (h_ratio, err, tol, m.sum()))
     rep.check(kerr < 0.02, "h=%.1f dx: max |(sxx/syy)/(nu/(1-nu)) - 1| = %.4f (tol 0.02)"
               % (h_ratio, kerr))
+    # plane strain, eps_zz = 0: sigma_zz = nu (sigma_xx + sigma_yy), which the stage's
+    # update keeps exactly from the zero start (up to rounding; 1e-6 relative asserted)
+    szz = first["stress"][m, 2]
+    zerr = np.abs(szz / (nu * (sxx + syy)) - 1).max()
+    rep.check(zerr < 1e-6, "h=%.1f dx: max |sigma_zz/(nu (sxx + syy)) - 1| = %.2g (tol 1e-6)"
+              % (h_ratio, zerr))
     rep.check(a_rms < 1e-6 and a_max < 1e-5,
               "h=%.1f dx: residual acceleration at the start of the push rms %.3g g (< 1e-6), "
               "max %.3g g (< 1e-5); implicit stage %.2f s" % (h_ratio, a_rms, a_max, wall))

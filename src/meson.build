@@ -21,7 +21,7 @@ module_uses = {
   'process': ['core', 'config', 'state', 'parallel'],
   'scene': ['core', 'config', 'state', 'walls', 'time', 'parallel', 'process'],
   'io': ['core', 'config', 'state', 'parallel'],
-  'control': ['core', 'state', 'parallel', 'io'],
+  'control': ['core', 'state', 'walls', 'time', 'parallel', 'io'],
   'geostatic': ['core', 'state', 'walls', 'sph', 'parallel', 'io', 'control'],
   'run': ['core', 'state', 'walls', 'time', 'parallel', 'process', 'scene', 'io', 'control',
           'geostatic'],

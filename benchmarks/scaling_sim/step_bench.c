@@ -39,6 +39,7 @@
 #include "sandsph/config/config.h"
 #include "sandsph/core/error.h"
 #include "sandsph/parallel/halo.h"
+#include "sandsph/control/stage.h"
 #include "sandsph/parallel/step.h"
 #include "sandsph/scene/setup.h"
 
@@ -115,7 +116,7 @@ int main(int argc, char **argv) {
   }
   const double setup_s = MPI_Wtime() - ts0;
   if (s->par.mpi_thread_level < MPI_THREAD_SERIALIZED) s->par.mpi_thread_level = MPI_THREAD_SERIALIZED;
-  for (long k = 0; k < warmup; k++) step_advance(s);
+  for (long k = 0; k < warmup; k++) stage_step(s);
   memset(&s->timers, 0, sizeof s->timers);
   const long rebuilds0 = s->rebuilds;
   MPI_Barrier(s->comm);
@@ -127,7 +128,7 @@ int main(int argc, char **argv) {
   double *flush = flush_n ? calloc(flush_n, sizeof *flush) : NULL;
   for (long k = 0; k < steps; k++) {
     for (size_t q = 0; q < flush_n; q++) flush[q] += 1.0;
-    step_advance(s);
+    stage_step(s);
   }
   const double t1 = MPI_Wtime(), c1 = cpu_now();
   free(flush);

@@ -10,6 +10,8 @@
 #include "sandsph/core/error.h"
 #include "sandsph/core/progress.h"
 #include "sandsph/parallel/step.h"
+#include "sandsph/time/integrator.h"
+#include "sandsph/walls/walls.h"
 
 /* Where the fastest soil particle is, for the blow-up message: each rank
  * finds its own (owned cell columns), MPI_MAXLOC picks the rank (the
@@ -73,6 +75,17 @@ static void check_blow_up(struct sph_sim *s, const struct blow_up_limits *l) {
   }
 }
 
+void stage_step(struct sph_sim *s) {
+  s->dt = timestep_compute(s);
+  /* push time runs in the push only: the geostatic stages relax under
+   * walls at rest, at the push's time 0 */
+  const double t_new = s->stage == sph_stage_push ? s->time + s->dt : s->time;
+  step_advance(s, t_new);
+  s->time = t_new;
+  if (s->cfg.gravity_tilt_rate != 0.0) sim_set_gravity(s, s->time);
+  walls_update(s, s->time, &s->shortening); /* the wall particles moved in the step */
+}
+
 static int stage_loop(struct sph_sim *s, struct sph_output *out, const struct stage_ops *st) {
   const struct sph_config *c = &s->cfg;
   const struct blow_up_limits lim = blow_up_limits(s);
@@ -80,7 +93,7 @@ static int stage_loop(struct sph_sim *s, struct sph_output *out, const struct st
   progress_start(&pr, s->quiet ? 0 : c->progress_interval,
                  (double)(s->n_soil_global + s->n_wall_global), s->total_steps);
   while (!st->done(s, st->ctx)) {
-    step_advance(s);
+    stage_step(s);
     check_blow_up(s, &lim);
     if (st->after_step) st->after_step(s, out, st->ctx);
     control_after_step(s, out);

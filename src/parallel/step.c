@@ -106,7 +106,7 @@ static size_t first_blow_up(const struct sph_sim *s, size_t b, size_t e) {
   return SIZE_MAX;
 }
 
-static void report_blow_up(struct sph_sim *s, size_t i) {
+static void report_blow_up(struct sph_sim *s, size_t i, double t_new) {
   const struct sph_particles *p = &s->p;
   const double *dom = s->cfg.domain;
   if (s->failure[0]) return; /* the first one */
@@ -115,14 +115,14 @@ static void report_blow_up(struct sph_sim *s, size_t i) {
              "wall '%s' left the domain at step %ld (t = %g s): its particle %lld is at "
              "(%g, %g), outside [domain] %g %g %g %g. Its velocity drives it out: change "
              "[wall.%s] velocity or enlarge the domain.",
-             s->cfg.walls[p->wall[i]].name, s->total_steps, s->time, (long long)p->gid[i],
+             s->cfg.walls[p->wall[i]].name, s->total_steps, t_new, (long long)p->gid[i],
              p->x[0][i], p->x[1][i], dom[0], dom[1], dom[2], dom[3],
              s->cfg.walls[p->wall[i]].name);
   else
     snprintf(s->failure, sizeof s->failure,
              "numerical blow-up at step %ld (t = %g s, dt = %g s): particle %lld at "
              "(%g, %g) with velocity (%g, %g) m/s: %s. Reduce [time] cfl or check "
-             "the scene.", s->total_steps, s->time, s->dt, (long long)p->gid[i],
+             "the scene.", s->total_steps, t_new, s->dt, (long long)p->gid[i],
              p->x[0][i], p->x[1][i], p->v[0][i], p->v[1][i], blow_up(s, i));
 }
 
@@ -521,7 +521,7 @@ int step_uses_team(const struct sph_sim *s) {
  * FUNNELED, app/main.c) and more than one thread, a task's MPI call could
  * come from a thread other than the main one: the passes then run in
  * sequence, each a parallel loop. */
-void step_advance(struct sph_sim *s) {
+void step_advance(struct sph_sim *s, double t_new) {
   struct sph_particles *p = &s->p;
   struct sph_tasks *tk = &s->par.tasks;
   const int nb = block_count(s);
@@ -530,9 +530,6 @@ void step_advance(struct sph_sim *s) {
   size_t *bad = tk->bad;
   double t_halo = 0.0;
   double t0 = MPI_Wtime();
-  s->dt = timestep_compute(s);
-  /* the time at the end of the step, as the update below makes it */
-  const double t_new = s->stage == sph_stage_push ? s->time + s->dt : s->time;
   if (!tasks) {
     const size_t b = sim_owned_begin(s), e = sim_owned_end(s);
     halo_exchange(s, halo_state);
@@ -579,15 +576,12 @@ void step_advance(struct sph_sim *s) {
     t_halo += halo_busy1 - halo_busy0;
     measure_cell_cost(s, nb);
   }
-  if (s->stage == sph_stage_push) s->time += s->dt;
-  if (s->cfg.gravity_tilt_rate != 0.0) sim_set_gravity(s, s->time);
-  walls_update(s, s->time, &s->shortening); /* the wall particles moved in the blocks */
   double m[4] = {0, 0, 0, 0};
   for (int k = 0; k < nb; k++)
     for (int q = 0; q < 4; q++)
       if (mx[k][q] > m[q]) m[q] = mx[k][q];
   for (int k = 0; k < nb; k++)
-    if (bad[k] != SIZE_MAX) report_blow_up(s, bad[k]);
+    if (bad[k] != SIZE_MAX) report_blow_up(s, bad[k], t_new);
   double t4 = MPI_Wtime();
   /* the step's one reduction (MAX over the ranks) */
   struct {

@@ -29,6 +29,7 @@
 #include "sandsph/core/error.h"
 #include "sandsph/parallel/diagnostics.h"
 #include "sandsph/parallel/halo.h"
+#include "sandsph/control/stage.h"
 #include "sandsph/parallel/step.h"
 #include "sandsph/parallel/wall_forces.h"
 #include "sandsph/scene/setup.h"
@@ -67,7 +68,7 @@ static void check_scene(const char *path, int art) {
   for (size_t i = 0; i < p->n; i++)
     if (p->kind[i] == sph_kind_soil && p->x[1][i] < ylow + 0.5 * s->spacing)
       p->x[1][i] -= 0.35 * s->spacing;
-  for (int k = 0; k < 30; k++) step_advance(s);
+  for (int k = 0; k < 30; k++) stage_step(s);
 
   struct sph_diagnostics d;
   memset(&d, 0, sizeof d);

@@ -2,13 +2,16 @@
  * and the integrator's update as OpenMP tasks with dependencies over
  * blocks of cells, then the blow-up check, the one Allreduce of the step
  * and the neighbour rebuild.
- * The stage loop around it is control/stage.c. */
+ * The stage around it owns the clock (control/stage.c, stage_step): it
+ * sets s->dt and says the time t_new at the end of the step, to which the
+ * blocks move the wall particles; the step advances the particles only
+ * (not s->time, gravity or the walls' poses). */
 #ifndef SANDSPH_PARALLEL_STEP_H
 #define SANDSPH_PARALLEL_STEP_H
 
 #include "sandsph/state/sim.h"
 
-void step_advance(struct sph_sim *s);
+void step_advance(struct sph_sim *s, double t_new);
 /* Whether a stage should run inside one parallel region whose main thread
  * calls step_advance (the task graph with more than one thread): see
  * control/stage.c. */

@@ -39,7 +39,7 @@
 #include "sandsph/config/config.h"
 #include "sandsph/core/error.h"
 #include "sandsph/parallel/halo.h"
-#include "sandsph/control/stage.h"
+#include "sandsph/parallel/stage_step.h"
 #include "sandsph/parallel/step.h"
 #include "sandsph/scene/setup.h"
 

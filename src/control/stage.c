@@ -9,9 +9,8 @@
 #include "sandsph/control/control.h"
 #include "sandsph/core/error.h"
 #include "sandsph/core/progress.h"
+#include "sandsph/parallel/stage_step.h"
 #include "sandsph/parallel/step.h"
-#include "sandsph/time/integrator.h"
-#include "sandsph/walls/walls.h"
 
 /* Where the fastest soil particle is, for the blow-up message: each rank
  * finds its own (owned cell columns), MPI_MAXLOC picks the rank (the
@@ -73,17 +72,6 @@ static void check_blow_up(struct sph_sim *s, const struct blow_up_limits *l) {
              s->total_steps, s->time, s->dt, s->a_max);
     sph_fail_all(s->rank == 0 ? why : NULL); /* dt: a global value */
   }
-}
-
-void stage_step(struct sph_sim *s) {
-  s->dt = timestep_compute(s);
-  /* push time runs in the push only: the geostatic stages relax under
-   * walls at rest, at the push's time 0 */
-  const double t_new = s->stage == sph_stage_push ? s->time + s->dt : s->time;
-  step_advance(s, t_new);
-  s->time = t_new;
-  if (s->cfg.gravity_tilt_rate != 0.0) sim_set_gravity(s, s->time);
-  walls_update(s, s->time, &s->shortening); /* the wall particles moved in the step */
 }
 
 static int stage_loop(struct sph_sim *s, struct sph_output *out, const struct stage_ops *st) {

@@ -29,7 +29,7 @@
 #include "sandsph/core/error.h"
 #include "sandsph/parallel/diagnostics.h"
 #include "sandsph/parallel/halo.h"
-#include "sandsph/control/stage.h"
+#include "sandsph/parallel/stage_step.h"
 #include "sandsph/parallel/step.h"
 #include "sandsph/parallel/wall_forces.h"
 #include "sandsph/scene/setup.h"

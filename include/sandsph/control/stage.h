@@ -24,12 +24,6 @@ struct stage_ops {
   double (*fraction)(const struct sph_sim *s, void *ctx);
 };
 
-/* One step of the current stage and its clock: the time step, the
- * particles (parallel/step.c), then the stage's time (push time runs in
- * the push stage only), gravity on a tilt ramp and the walls' poses at
- * the new time. Collective. */
-void stage_step(struct sph_sim *s);
-
 /* Steps until st->done, or until a signal or [run] max_wall_time stops
  * the run (its checkpoint written by control_after_step). Returns 0 when
  * the stage is over, -1 when stopped. A blow-up ends the run on every

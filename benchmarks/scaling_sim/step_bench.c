@@ -116,6 +116,7 @@ int main(int argc, char **argv) {
   }
   const double setup_s = MPI_Wtime() - ts0;
   if (s->par.mpi_thread_level < MPI_THREAD_SERIALIZED) s->par.mpi_thread_level = MPI_THREAD_SERIALIZED;
+  s->par.tasks.overlap = 1; /* as the push stage runs: [parallel] overlap_reduction decides */
   for (long k = 0; k < warmup; k++) stage_step(s);
   memset(&s->timers, 0, sizeof s->timers);
   const long rebuilds0 = s->rebuilds;
@@ -130,6 +131,7 @@ int main(int argc, char **argv) {
     for (size_t q = 0; q < flush_n; q++) flush[q] += 1.0;
     stage_step(s);
   }
+  step_settle(s); /* the last step's reduction is part of the timed steps */
   const double t1 = MPI_Wtime(), c1 = cpu_now();
   free(flush);
   MPI_Barrier(s->comm);

@@ -265,6 +265,13 @@ static const struct config_key parallel_keys[] = {
             "thread always runs the same blocks, ordered by flags (1.4x faster at 2 threads "
             "on an idle machine, docs/performance.md; a slowed thread holds every step up). "
             "Results are the same bits either way"},
+    {.name = "overlap_reduction", BOOL, .unit = "", .def = "true", .offset = CFG(overlap_reduction),
+     .doc = "in the push stage on more than one rank, the step's one reduction (the maxima "
+            "that set the next time step and the rebuild, the control flags) completes while "
+            "the next step's pair data and rates are computed: they go ahead on the present "
+            "neighbour lists and are redone, after the rebuild, on the rare step the "
+            "reduction says the lists are stale. Signals and wall-clock limits then act one "
+            "step later. Results are the same bits either way (docs/parallel.md)"},
     {.name = "trace_steps", INT, .unit = "steps", .def = "0", IN(0, 100000),
      .offset = CFG(trace_steps),
      .doc = "record every task (thread, phase, block, start, end) of this many push steps "

@@ -9,6 +9,7 @@
 
 #include "sandsph/core/error.h"
 #include "sandsph/io/checkpoint.h"
+#include "sandsph/parallel/step.h"
 
 static volatile sig_atomic_t signal_received = 0;
 
@@ -45,8 +46,11 @@ void control_install_signal_handlers(void) {
  * ranks (rank 0's clock, any rank's signal) at every step. */
 static void control_flags(struct sph_sim *s) {
   struct sph_control_flags f;
-  if (s->ctl.step == s->total_steps && s->total_steps > 0) {
-    f = s->ctl.flags; /* reduced with the step */
+  /* reduced with the step, or with the one before while the step's own
+   * reduction is in flight (parallel/step.c: a stop acts one step later) */
+  const long lag = s->par.tasks.red_pending ? 1 : 0;
+  if (s->ctl.step == s->total_steps - lag && s->total_steps > lag) {
+    f = s->ctl.flags;
   } else {
     control_local(s, &f);
     MPI_Allreduce(MPI_IN_PLACE, &f, (int)(sizeof f / sizeof(double)), MPI_DOUBLE, MPI_MAX,
@@ -77,6 +81,7 @@ void control_after_step(struct sph_sim *s, struct sph_output *out) {
             (c->ckpt_steps > 0 && s->total_steps - s->cadence.last_ckpt_step >= c->ckpt_steps) ||
             (c->ckpt_time > 0 && s->stage == sph_stage_push && s->time >= s->cadence.next_ckpt_time);
   if (!due) return;
+  step_settle(s); /* the checkpoint holds the step's reduced results and rebuilt lists */
   if (c->ckpt_time > 0) control_cadence_advance(&s->cadence.next_ckpt_time, s->time, 0.0, c->ckpt_time);
   double t0 = MPI_Wtime();
   s->cadence.series_rows = output_series_rows(out);

@@ -80,16 +80,23 @@ static int stage_loop(struct sph_sim *s, struct sph_output *out, const struct st
   struct sph_progress pr;
   progress_start(&pr, s->quiet ? 0 : c->progress_interval,
                  (double)(s->n_soil_global + s->n_wall_global), s->total_steps);
+  s->par.tasks.overlap = st->overlap_reduction;
+  int rc = 0;
   while (!st->done(s, st->ctx)) {
     stage_step(s);
-    check_blow_up(s, &lim);
+    check_blow_up(s, &lim); /* the maxima reduced so far (one step late with the overlap) */
     if (st->after_step) st->after_step(s, out, st->ctx);
     control_after_step(s, out);
-    if (s->ctl.stop_requested) return -1;
+    if (s->ctl.stop_requested) {
+      rc = -1;
+      break;
+    }
     progress_report(&pr, st->name, s->total_steps, s->time, s->shortening, s->dt,
                     st->fraction ? st->fraction(s, st->ctx) : -1.0, 0);
   }
-  return 0;
+  step_settle(s); /* the stage ends with its last step's results in */
+  s->par.tasks.overlap = 0;
+  return rc;
 }
 
 /* With the step's task graph and more than one thread, the whole stage

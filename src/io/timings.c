@@ -66,7 +66,10 @@ static double *gather_threads(struct sph_sim *s, int *nt_max) {
  * maximum and mean over ranks; halo = time in the halo tasks (posting,
  * testing, unpacking; a blocking wait only where the poll gave up),
  * reduction = the step's Allreduce (waiting for the slowest rank
- * included), compute = the rest of the step, rebuild = neighbour
+ * included; with [parallel] overlap_reduction what is left of it: its
+ * start, its poll, a settle's wait; steps_overlapped: the steps that went
+ * ahead during the previous step's reduction, steps_redone: those done
+ * again after it found the lists stale), compute = the rest of the step, rebuild = neighbour
  * rebuilds, migration and re-splits; per rank and thread, the seconds in
  * each phase's tasks and idle inside the task graph. */
 void timings_write(struct sph_sim *s, struct sph_output *out, double wall, double pps,
@@ -103,12 +106,13 @@ void timings_write(struct sph_sim *s, struct sph_output *out, double wall, doubl
              "  \"rebalances\": %ld,\n  \"imbalance\": %.6g,\n"
              "  \"halo_bytes_per_step\": %.6g,\n"
              "  \"snapshots\": %ld,\n  \"snapshot_s\": %.6g,\n"
-             "  \"checkpoints\": %ld,\n  \"checkpoint_s\": %.6g,\n",
+             "  \"checkpoints\": %ld,\n  \"checkpoint_s\": %.6g,\n"
+             "  \"steps_overlapped\": %ld,\n  \"steps_redone\": %ld,\n",
           s->nranks, omp_get_max_threads(), (long long)(s->n_soil_global + s->n_wall_global),
           s->step, wall, pps, tmax[0], tsum[0] / s->nranks, tmax[3], tsum[3] / s->nranks, tmax[1],
           tsum[1] / s->nranks, tmax[2], s->rebuilds, migrated, s->par.rebalances, imb,
           s->step > 0 ? bytes_sum / s->step : 0.0, (long)output_snapshot_count(out), s->timers.snap,
-          s->timers.n_ckpt, s->timers.ckpt);
+          s->timers.n_ckpt, s->timers.ckpt, s->par.tasks.overlapped, s->par.tasks.redone);
   fprintf(f, "  \"per_rank\": [");
   for (int r = 0; r < s->nranks; r++) {
     const double *rt = ranks_t + 4 * r;

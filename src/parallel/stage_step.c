@@ -2,13 +2,10 @@
 #include "sandsph/parallel/stage_step.h"
 
 #include "sandsph/parallel/step.h"
-#include "sandsph/time/integrator.h"
 #include "sandsph/walls/walls.h"
 
 void stage_step(struct sph_sim *s) {
-  s->dt = timestep_compute(s);
-  const double t_new = s->stage == sph_stage_push ? s->time + s->dt : s->time;
-  step_advance(s, t_new);
+  const double t_new = step_advance(s, s->stage == sph_stage_push);
   s->time = t_new;
   if (s->cfg.gravity_tilt_rate != 0.0) sim_set_gravity(s, s->time);
   walls_update(s, s->time, &s->shortening); /* the wall particles moved in the step */

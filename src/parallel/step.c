@@ -33,7 +33,7 @@ void step_init(struct sph_sim *s) {
    * blocks than global columns */
   tk->cap = s->grid.ncx + 2;
   tk->cells = sph_calloc((size_t)tk->cap + 1, sizeof *tk->cells);
-  tk->tok = sph_calloc(2 * (size_t)tk->cap + 2, 1);
+  tk->tok = sph_calloc(2 * (size_t)tk->cap + 3, 1);
   tk->flags = sph_calloc(2 * (size_t)tk->cap + 2, sizeof *tk->flags);
   tk->epoch = 0;
   tk->maxima = sph_calloc((size_t)tk->cap, sizeof *tk->maxima);
@@ -353,13 +353,111 @@ static void rates_block(struct sph_sim *s, int k) {
   task_stop(s, c, SPH_PHASE_RATES, k, 1);
 }
 
-static void update_block(struct sph_sim *s, int k, double t_new) {
+/* The update of block k to the time at the end of the step (known once
+ * the previous step's reduction is: tasks.t_new); none when the step's
+ * rates went ahead on lists the reduction found stale (it is redone). */
+static void update_block(struct sph_sim *s, int k) {
+  if (s->par.tasks.spec_abort) return;
   struct task_clock c = task_start();
   size_t b, e;
   block_range(s, k, &b, &e);
   s->integrator->advance(s, b, e);
-  block_finish(s, b, e, t_new, s->par.tasks.maxima[k], &s->par.tasks.bad[k]);
+  block_finish(s, b, e, s->par.tasks.t_new, s->par.tasks.maxima[k], &s->par.tasks.bad[k]);
   task_stop(s, c, SPH_PHASE_UPDATE, k, 1);
+}
+
+/* The step's one reduction (MAX over the ranks): doubles only. */
+struct step_reduction {
+  double disp2, v2, a2;           /* maxima of the step (walls before their move) */
+  struct sph_control_flags flags; /* control/: signals, wall-clock limits */
+  double disp2_moved;             /* displacement^2 with the walls moved */
+  double failed;                  /* a rank found a blow-up (s->failure) */
+};
+_Static_assert(sizeof(struct step_reduction) % sizeof(double) == 0, "the reduction is doubles only");
+_Static_assert(sizeof(struct step_reduction) <= sizeof(((struct sph_tasks *)0)->red_buf),
+               "the reduction fits the buffer in flight");
+enum { red_count = (int)(sizeof(struct step_reduction) / sizeof(double)) };
+
+/* What the reduced values decide, without MPI: the flags, the maxima that
+ * set the next time step and whether the neighbour lists still cover
+ * every pair. 1 when the step after must not use the present lists (a
+ * rebuild is due, or a wall moved past the skin), or a rank failed. */
+static int reduction_consume(struct sph_sim *s, const struct step_reduction *red, long step) {
+  s->ctl.flags = red->flags;
+  s->ctl.step = step;
+  /* the neighbour lists stay valid while every particle, the walls at
+   * their new positions included, is within skin/2 of xr */
+  if (!(2.0 * sqrt(red->disp2_moved) < s->skin)) s->nlist.valid = 0;
+  s->v_max = sqrt(red->v2);
+  s->a_max = sqrt(red->a2);
+  return red->failed > 0 || 2.0 * sqrt(red->disp2) >= s->skin || !s->nlist.valid;
+}
+
+/* What the reduced values do, with MPI (the main thread, outside the
+ * graph): a blow-up on any rank stops all; the rebuild. The neighbour
+ * order is fixed at rebuilds, so the rebuild steps must not depend on the
+ * decomposition or on [parallel] settings: they follow the motion alone
+ * (the reduced displacement). A load-balance check falls due every
+ * balance_interval steps and runs at the next such rebuild, where a new
+ * split costs nothing extra and changes no result. */
+static void reduction_finish(struct sph_sim *s, const struct step_reduction *red) {
+  if (red->failed > 0) sph_fail_all(s->failure[0] ? s->failure : NULL);
+  const double t0 = MPI_Wtime();
+  const int rebuild = 2.0 * sqrt(red->disp2) >= s->skin;
+  if (rebuild && s->par.balance_due) {
+    if (decomposition_balance(s, s->cfg.balance_trigger)) s->par.rebalances++;
+    s->par.balance_due = 0;
+  }
+  if (rebuild) halo_rebuild(s);
+  s->timers.rebuild += MPI_Wtime() - t0;
+}
+
+void step_settle(struct sph_sim *s) {
+  struct sph_tasks *tk = &s->par.tasks;
+  if (!tk->red_pending) return;
+  const double t0 = MPI_Wtime();
+  MPI_Wait(&tk->red_req, MPI_STATUS_IGNORE);
+  tk->red_pending = 0;
+  s->timers.reduction += MPI_Wtime() - t0;
+  const struct step_reduction *red = (const struct step_reduction *)tk->red_buf;
+  reduction_consume(s, red, tk->red_step);
+  reduction_finish(s, red);
+}
+
+/* The time step once the maxima it needs are reduced, and the time at the
+ * end of the step (push time runs in the push stage only). */
+static void step_clock(struct sph_sim *s, int time_runs) {
+  s->dt = timestep_compute(s);
+  s->par.tasks.t_new = time_runs ? s->time + s->dt : s->time;
+}
+
+/* The previous step's reduction, progressed as a halo is (poll_halo), its
+ * chain after the wall halo's (MPI calls never overlap); when complete, it
+ * decides: the time step, or a redo (spec_abort) if the lists are stale. */
+static void poll_reduction(struct sph_sim *s, omp_event_handle_t ev, int polls, int time_runs) {
+  struct sph_tasks *tk = &s->par.tasks;
+  struct task_clock c = task_start();
+  int done = 0;
+  if (polls > 0) {
+    MPI_Test(&tk->red_req, &done, MPI_STATUS_IGNORE);
+  } else {
+    MPI_Wait(&tk->red_req, MPI_STATUS_IGNORE);
+    done = 1;
+  }
+  if (done) {
+    tk->red_pending = 0;
+    tk->spec_abort =
+        reduction_consume(s, (const struct step_reduction *)tk->red_buf, tk->red_step);
+    if (!tk->spec_abort) step_clock(s, time_runs);
+  }
+  task_stop(s, c, SPH_PHASE_HALO, -1, done); /* traced with the halo's tasks */
+  tk->red_poll_s += MPI_Wtime() - c.t0;       /* but timed as the reduction (one chain) */
+  if (done) {
+    omp_fulfill_event(ev);
+    return;
+  }
+#pragma omp task firstprivate(s, ev, polls, time_runs)
+  poll_reduction(s, ev, polls - 1, time_runs);
 }
 
 /* The step's task graph. Block k's pair data (P[k]) need the state of the
@@ -372,11 +470,12 @@ static void update_block(struct sph_sim *s, int k, double t_new) {
  * compute while both halos are in flight. Each particle is computed by one
  * task with the same operations in the same order: results do not depend
  * on which thread ran which task, nor on the number of threads. */
-static void step_graph(struct sph_sim *s, int nb, double t_new, int has_halo) {
+static void step_graph(struct sph_sim *s, int nb, int has_halo, int pending, int time_runs) {
   char *P = s->par.tasks.tok, *R = P + nb;
   char *halos = s->par.tasks.tok + 2 * s->par.tasks.cap;
   char *state_in = &halos[0], *walls_in = &halos[1]; /* the halos have arrived */
-  (void)R, (void)state_in, (void)walls_in; /* used in depend clauses only (GCC warns) */
+  char *red_in = &halos[2]; /* the previous step's reduction has (pending) */
+  (void)R, (void)state_in, (void)walls_in, (void)red_in; /* in depend clauses only (GCC warns) */
   const int rows = s->grid.row_lo > 0 || s->grid.row_hi < s->grid.ncy; /* ring rows */
   omp_event_handle_t ev_state, ev_walls;
   if (has_halo) {
@@ -418,10 +517,23 @@ static void step_graph(struct sph_sim *s, int nb, double t_new, int has_halo) {
       rates_block(s, k);
     }
   }
+  if (pending) { /* the updates need its time step; the pair data and rates went ahead */
+    omp_event_handle_t ev_red;
+#pragma omp task detach(ev_red) depend(out : red_in[0])
+    {}
+#pragma omp task depend(in : walls_in[0]) firstprivate(ev_red)
+    poll_reduction(s, ev_red, halo_polls, time_runs);
+    for (int k = 0; k < nb; k++) {
+      const int km = k > 0 ? k - 1 : k, kp = k + 1 < nb ? k + 1 : k;
+#pragma omp task depend(in : R[km], R[kp], red_in[0]) depend(inout : R[k])
+      update_block(s, k);
+    }
+    return;
+  }
   for (int k = 0; k < nb; k++) {
     const int km = k > 0 ? k - 1 : k, kp = k + 1 < nb ? k + 1 : k;
 #pragma omp task depend(in : R[km], R[kp]) depend(inout : R[k])
-    update_block(s, k, t_new);
+    update_block(s, k);
   }
 }
 
@@ -454,7 +566,7 @@ static void halo_wait_timed(struct sph_sim *s, int fields) {
   task_stop(s, c, SPH_PHASE_HALO, -1, 1);
 }
 
-static void step_owned(struct sph_sim *s, int nb, double t_new, int has_halo) {
+static void step_owned(struct sph_sim *s, int nb, int has_halo) {
   struct sph_tasks *tk = &s->par.tasks;
   const long ep = ++tk->epoch;
   long *f_p = tk->flags, *f_r = f_p + nb, *f_state = f_r + nb, *f_walls = f_state + 1;
@@ -502,7 +614,7 @@ static void step_owned(struct sph_sim *s, int nb, double t_new, int has_halo) {
     for (int k = k0; k < k1; k++) { /* the update once the neighbours have read */
       if (k > 0) flag_wait(&f_r[k - 1], ep);
       if (k + 1 < nb) flag_wait(&f_r[k + 1], ep);
-      update_block(s, k, t_new);
+      update_block(s, k);
     }
     if (t < tk->nthreads) tk->busy[t][SPH_PHASE_N] += MPI_Wtime() - r0;
   }
@@ -517,19 +629,40 @@ int step_uses_team(const struct sph_sim *s) {
   return tasks_allowed(s) && omp_get_max_threads() > 1 && s->cfg.engine == sph_engine_tasks;
 }
 
+/* Whether this step's reduction may complete during the next step: in a
+ * stage that allows it, on more than one rank, with the task graph (the
+ * poll is a task) and [parallel] overlap_reduction. */
+static int may_overlap(const struct sph_sim *s, int tasks) {
+  return s->par.tasks.overlap && s->nranks > 1 && s->cfg.overlap_reduction && tasks &&
+         s->cfg.engine == sph_engine_tasks && s->par.halo.nlinks > 0;
+}
+
 /* One step. With MPI below SERIALIZED (SANDSPH_NO_TASKS=1 asks for
  * FUNNELED, app/main.c) and more than one thread, a task's MPI call could
  * come from a thread other than the main one: the passes then run in
- * sequence, each a parallel loop. */
-void step_advance(struct sph_sim *s, double t_new) {
+ * sequence, each a parallel loop.
+ * With the previous step's reduction in flight (may_overlap), the pair
+ * data and rates go ahead on the present lists while a task completes it;
+ * the updates wait for it (they need its time step). On the rare step it
+ * finds the lists stale (a rebuild is due: every ~300 steps) or a rank
+ * failed, the updates are skipped, the reduction's consequences follow
+ * (the stop, the rebuild) and the step is done again from the start on
+ * the new lists: the same operations on the same state as without the
+ * overlap, so the same bits. */
+double step_advance(struct sph_sim *s, int time_runs) {
   struct sph_particles *p = &s->p;
   struct sph_tasks *tk = &s->par.tasks;
-  const int nb = block_count(s);
   const int tasks = tasks_allowed(s);
+  const int pending = tk->red_pending && may_overlap(s, tasks);
+  if (tk->red_pending && !pending) step_settle(s);
+  const int nb = block_count(s);
   double (*mx)[4] = tk->maxima;
   size_t *bad = tk->bad;
   double t_halo = 0.0;
   double t0 = MPI_Wtime();
+  tk->spec_abort = 0;
+  tk->red_poll_s = 0.0;
+  if (!pending) step_clock(s, time_runs);
   if (!tasks) {
     const size_t b = sim_owned_begin(s), e = sim_owned_end(s);
     halo_exchange(s, halo_state);
@@ -542,7 +675,7 @@ void step_advance(struct sph_sim *s, double t_new) {
     sph_rates_prepare(s, 0, p->n);
     sph_rates_compute(s, b, e);
     s->integrator->advance(s, b, e);
-    block_finish(s, b, e, t_new, mx[0], &bad[0]);
+    block_finish(s, b, e, tk->t_new, mx[0], &bad[0]);
     for (int k = 1; k < nb; k++) {
       mx[k][0] = mx[k][1] = mx[k][2] = mx[k][3] = 0.0;
       bad[k] = SIZE_MAX;
@@ -557,15 +690,15 @@ void step_advance(struct sph_sim *s, double t_new) {
     for (int t = 0; t < tk->nthreads; t++) halo_busy0 += tk->busy[t][SPH_PHASE_HALO];
     const double r0 = MPI_Wtime();
     if (s->cfg.engine == sph_engine_owned && !omp_in_parallel()) {
-      step_owned(s, nb, t_new, has_halo); /* adds each thread's time in it itself */
+      step_owned(s, nb, has_halo); /* adds each thread's time in it itself */
     } else {
       if (omp_in_parallel()) { /* the stage's team (control/stage.c): this is its main thread */
 #pragma omp taskgroup
-        step_graph(s, nb, t_new, has_halo);
+        step_graph(s, nb, has_halo, pending, time_runs);
       } else {
 #pragma omp parallel
 #pragma omp single nowait
-        step_graph(s, nb, t_new, has_halo);
+        step_graph(s, nb, has_halo, pending, time_runs);
       }
       /* every thread was in the graph (running its tasks or idle) meanwhile */
       const double in_graph = MPI_Wtime() - r0;
@@ -573,57 +706,52 @@ void step_advance(struct sph_sim *s, double t_new) {
     }
     double halo_busy1 = 0.0;
     for (int t = 0; t < tk->nthreads; t++) halo_busy1 += tk->busy[t][SPH_PHASE_HALO];
-    t_halo += halo_busy1 - halo_busy0;
+    t_halo += halo_busy1 - halo_busy0 - tk->red_poll_s; /* the reduction's poll is its own */
     measure_cell_cost(s, nb);
+  }
+  if (pending) {
+    s->timers.reduction += tk->red_poll_s;
+    if (tk->spec_abort) { /* stale lists or a failure: its consequences, then the step again */
+      s->timers.halo += t_halo;
+      s->timers.compute += (MPI_Wtime() - t0) - t_halo - tk->red_poll_s;
+      reduction_finish(s, (const struct step_reduction *)tk->red_buf);
+      tk->redone++;
+      return step_advance(s, time_runs); /* nothing in flight now: the plain step */
+    }
+    tk->overlapped++;
   }
   double m[4] = {0, 0, 0, 0};
   for (int k = 0; k < nb; k++)
     for (int q = 0; q < 4; q++)
       if (mx[k][q] > m[q]) m[q] = mx[k][q];
   for (int k = 0; k < nb; k++)
-    if (bad[k] != SIZE_MAX) report_blow_up(s, bad[k], t_new);
+    if (bad[k] != SIZE_MAX) report_blow_up(s, bad[k], tk->t_new);
   double t4 = MPI_Wtime();
-  /* the step's one reduction (MAX over the ranks) */
-  struct {
-    double disp2, v2, a2;           /* maxima of the step (walls before their move) */
-    struct sph_control_flags flags; /* control/: signals, wall-clock limits */
-    double disp2_moved;             /* displacement^2 with the walls moved */
-    double failed;                  /* a rank found a blow-up (s->failure) */
-  } red = {.disp2 = m[0], .v2 = m[1], .a2 = m[2], .disp2_moved = m[3],
-           .failed = s->failure[0] != 0};
-  _Static_assert(sizeof red % sizeof(double) == 0, "the reduction is doubles only");
-  if (s->ctl.sample) s->ctl.sample(s, &red.flags);
-  MPI_Allreduce(MPI_IN_PLACE, &red, (int)(sizeof red / sizeof(double)), MPI_DOUBLE, MPI_MAX,
-                s->comm);
-  if (red.failed > 0) sph_fail_all(s->failure[0] ? s->failure : NULL);
-  m[0] = red.disp2, m[1] = red.v2, m[2] = red.a2;
-  s->ctl.flags = red.flags;
-  /* the neighbour lists stay valid while every particle, the walls at
-   * their new positions included, is within skin/2 of xr */
-  if (!(2.0 * sqrt(red.disp2_moved) < s->skin)) s->nlist.valid = 0;
-  s->ctl.step = s->total_steps + 1;
-  s->v_max = sqrt(m[1]);
-  s->a_max = sqrt(m[2]);
+  struct step_reduction *red = (struct step_reduction *)tk->red_buf;
+  *red = (struct step_reduction){.disp2 = m[0], .v2 = m[1], .a2 = m[2], .disp2_moved = m[3],
+                                 .failed = s->failure[0] != 0};
+  if (s->ctl.sample) s->ctl.sample(s, &red->flags);
   s->step++;
   s->total_steps++;
-  double t5 = MPI_Wtime();
-  int rebuild = 2.0 * sqrt(m[0]) >= s->skin;
-  /* The neighbour order is fixed at rebuilds, so the rebuild steps must not
-   * depend on the decomposition or on [parallel] settings: they follow the
-   * motion alone (the reduced displacement). A load-balance check falls due
-   * every balance_interval steps and runs at the next such rebuild, where
-   * a new split costs nothing extra and changes no result. */
   if (s->cfg.balance_interval > 0 && s->total_steps % s->cfg.balance_interval == 0)
     s->par.balance_due = 1;
-  if (rebuild && s->par.balance_due) {
-    if (decomposition_balance(s, s->cfg.balance_trigger)) s->par.rebalances++;
-    s->par.balance_due = 0;
+  tk->red_step = s->total_steps;
+  if (may_overlap(s, tasks)) { /* completed by the next step, or by step_settle */
+    MPI_Iallreduce(MPI_IN_PLACE, tk->red_buf, red_count, MPI_DOUBLE, MPI_MAX, s->comm,
+                   &tk->red_req);
+    tk->red_pending = 1;
+    double t5 = MPI_Wtime();
+    s->timers.halo += t_halo;
+    s->timers.reduction += t5 - t4;
+    s->timers.compute += (t4 - t0) - t_halo - tk->red_poll_s;
+    return tk->t_new;
   }
-  if (rebuild) halo_rebuild(s);
-  double t6 = MPI_Wtime();
+  MPI_Allreduce(MPI_IN_PLACE, tk->red_buf, red_count, MPI_DOUBLE, MPI_MAX, s->comm);
+  double t5 = MPI_Wtime();
+  reduction_consume(s, red, tk->red_step);
   s->timers.halo += t_halo;
   s->timers.reduction += t5 - t4;
-  s->timers.compute += (t4 - t0) - t_halo;
-  s->timers.rebuild += t6 - t5;
+  s->timers.compute += (t4 - t0) - t_halo - tk->red_poll_s;
+  reduction_finish(s, red);
+  return tk->t_new;
 }
-

@@ -103,7 +103,10 @@ static void push_after_step(struct sph_sim *s, struct sph_output *out, void *ctx
   const struct sph_config *c = &s->cfg;
   struct push *ps = ctx;
   ps->wrote_last = 0;
-  if (c->nprocesses) processes_after_step(s);
+  if (c->nprocesses) {
+    step_settle(s); /* processes add and remove particles */
+    processes_after_step(s);
+  }
   int snap = s->cadence.snap_wall_due;
   if (s->shortening >= s->cadence.next_snap_shortening - 1e-12) {
     snap = 1;
@@ -115,6 +118,7 @@ static void push_after_step(struct sph_sim *s, struct sph_output *out, void *ctx
     control_cadence_advance(&s->cadence.next_snap_time, s->time, 0.0, c->snapshot_time);
   }
   if (out && (snap || s->step % c->series_interval == 0)) {
+    step_settle(s); /* the row and the snapshot of the step's rebuilt, reduced state */
     diagnostics_compute(s, &ps->d);
     wall_forces_compute(s, &ps->d);
     output_series(out, &ps->d);
@@ -163,7 +167,7 @@ long simulation_run(struct sph_sim *s, struct sph_output *out, long max_steps) {
                                   output_last_snapshot_step(out) == s->total_steps};
   const struct stage_ops stage = {.name = "push", .ctx = &ps, .done = push_stage_done,
                                   .after_step = push_after_step,
-                                  .fraction = push_stage_fraction};
+                                  .fraction = push_stage_fraction, .overlap_reduction = 1};
   if (stage_run(s, out, &stage) < 0) return -1;
   double wall = MPI_Wtime() - t_start;
   if (out && !ps.wrote_last) {

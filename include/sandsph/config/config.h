@@ -188,6 +188,7 @@ struct sph_config {
   int ranks_y;                 /* ranks along y of the decomposition (0 = auto) */
   int engine;                  /* enum sph_engine: how a rank's threads run the step */
   int trace_steps;             /* push steps whose tasks are traced (0 = off) */
+  int overlap_reduction;       /* the push step's reduction overlaps the next step's rates */
 
   /* [geostatic] */
   int geostatic_enabled;

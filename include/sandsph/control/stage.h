@@ -22,6 +22,10 @@ struct stage_ops {
   /* Fraction done in [0, 1] for the progress line (negative: unknown).
    * NULL: unknown. */
   double (*fraction)(const struct sph_sim *s, void *ctx);
+  /* 1: a step's reduction may complete during the next step ([parallel]
+   * overlap_reduction); the hooks then call step_settle before they read
+   * that step's global results or write. */
+  int overlap_reduction;
 };
 
 /* Steps until st->done, or until a signal or [run] max_wall_time stops

@@ -1,5 +1,5 @@
 /* One step of the current stage with the stage's clock around it: the
- * time step, the particles (step_advance), then the stage's time (push
+ * particles (step_advance, which takes the time step), then the stage's time (push
  * time runs in the push stage only; the geostatic stages relax at the
  * push's t = 0 under walls at rest), gravity on a tilt ramp and the walls'
  * poses at the new time. The stage loop (control/stage.c) calls it; it

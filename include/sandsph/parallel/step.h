@@ -2,16 +2,26 @@
  * and the integrator's update as OpenMP tasks with dependencies over
  * blocks of cells, then the blow-up check, the one Allreduce of the step
  * and the neighbour rebuild.
- * The stage around it owns the clock (control/stage.c, stage_step): it
- * sets s->dt and says the time t_new at the end of the step, to which the
- * blocks move the wall particles; the step advances the particles only
- * (not s->time, gravity or the walls' poses). */
+ * The stage around it owns the clock (parallel/stage_step.c): it says
+ * whether its time runs; the step takes dt from the reduced maxima and
+ * moves the wall particles to the end time; it advances the particles
+ * only (not s->time, gravity or the walls' poses). */
 #ifndef SANDSPH_PARALLEL_STEP_H
 #define SANDSPH_PARALLEL_STEP_H
 
 #include "sandsph/state/sim.h"
 
-void step_advance(struct sph_sim *s, double t_new);
+/* Returns the time at the end of the step; time_runs: the stage's time
+ * advances with the step (the push) or stays (the geostatic stages). It
+ * sets s->dt from the maxima of the step before, once they are reduced. */
+double step_advance(struct sph_sim *s, int time_runs);
+/* Completes the reduction of the last step if it is still in flight
+ * (tasks.overlap: it then completes during the next step) and does what
+ * it decides: a stop on a failure, the rebuild. Whoever reads the step's
+ * global results (v_max, a_max, the control flags of that step), writes
+ * output or a checkpoint, or changes the particles between steps calls it
+ * first. Collective; nothing when none is in flight. */
+void step_settle(struct sph_sim *s);
 /* Whether a stage should run inside one parallel region whose main thread
  * calls step_advance (the task graph with more than one thread): see
  * control/stage.c. */

@@ -138,7 +138,8 @@ struct sph_task_event {
 struct sph_tasks {
   int cap;                  /* blocks allocated */
   int *cells;               /* nb + 1 bounds: block k owns local cells [cells[k], cells[k+1]) */
-  char *tok;                /* 2 * cap + 2 dependency tokens: prepared, rates done, halos in */
+  char *tok;                /* 2 * cap + 3 dependency tokens: prepared, rates done, halos in,
+                             * the previous reduction in */
   long *flags;              /* [parallel] engine = owned: 2 * cap + 2 pass flags (the step
                              * whose pass last finished) */
   long epoch;
@@ -154,6 +155,19 @@ struct sph_tasks {
   double (*busy)[8];        /* per thread: seconds per phase, [SPH_PHASE_N] = in the graph */
   struct sph_task_event *trace; /* [parallel] trace_steps: the events of those steps */
   size_t trace_n, trace_cap;
+  /* The step's reduction in flight ([parallel] overlap_reduction): its
+   * buffer (the doubles of parallel/step.c's struct step_reduction), its
+   * request, the step it belongs to; completed by the next step (while its
+   * pair data and rates go ahead) or by step_settle. */
+  double red_buf[16];
+  MPI_Request red_req;
+  int red_pending;          /* a reduction is in flight */
+  int overlap;              /* this stage may overlap it (the stage loop sets it) */
+  long red_step;            /* total_steps after the step it belongs to */
+  double t_new;             /* the time at the end of the step (once its dt is known) */
+  int spec_abort;           /* the steps' rates went ahead on stale lists: redo */
+  double red_poll_s;        /* this step's time in the reduction's poll tasks */
+  long overlapped, redone;  /* steps that overlapped their predecessor's reduction; redone */
 };
 
 /* The parallel runtime of a rank beside the physics: its part of the

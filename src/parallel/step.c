@@ -431,33 +431,21 @@ static void step_clock(struct sph_sim *s, int time_runs) {
   s->par.tasks.t_new = time_runs ? s->time + s->dt : s->time;
 }
 
-/* The previous step's reduction, progressed as a halo is (poll_halo), its
- * chain after the wall halo's (MPI calls never overlap); when complete, it
- * decides: the time step, or a redo (spec_abort) if the lists are stale. */
-static void poll_reduction(struct sph_sim *s, omp_event_handle_t ev, int polls, int time_runs) {
+/* The previous step's reduction, once every block's rates are done (the
+ * wall halo's chain has ended by then: MPI calls never overlap): it
+ * completes (its wait is what the pair data and rates did not hide) and
+ * decides the time step, or a redo (spec_abort) if the lists are stale.
+ * One wait, not a chain of tests: with the rates done the updates, which
+ * need its time step, are all there is left to run. */
+static void complete_reduction(struct sph_sim *s, int time_runs) {
   struct sph_tasks *tk = &s->par.tasks;
   struct task_clock c = task_start();
-  int done = 0;
-  if (polls > 0) {
-    MPI_Test(&tk->red_req, &done, MPI_STATUS_IGNORE);
-  } else {
-    MPI_Wait(&tk->red_req, MPI_STATUS_IGNORE);
-    done = 1;
-  }
-  if (done) {
-    tk->red_pending = 0;
-    tk->spec_abort =
-        reduction_consume(s, (const struct step_reduction *)tk->red_buf, tk->red_step);
-    if (!tk->spec_abort) step_clock(s, time_runs);
-  }
-  task_stop(s, c, SPH_PHASE_HALO, -1, done); /* traced with the halo's tasks */
-  tk->red_poll_s += MPI_Wtime() - c.t0;       /* but timed as the reduction (one chain) */
-  if (done) {
-    omp_fulfill_event(ev);
-    return;
-  }
-#pragma omp task firstprivate(s, ev, polls, time_runs)
-  poll_reduction(s, ev, polls - 1, time_runs);
+  MPI_Wait(&tk->red_req, MPI_STATUS_IGNORE);
+  tk->red_pending = 0;
+  tk->spec_abort = reduction_consume(s, (const struct step_reduction *)tk->red_buf, tk->red_step);
+  if (!tk->spec_abort) step_clock(s, time_runs);
+  task_stop(s, c, SPH_PHASE_HALO, -1, 1); /* traced with the halo's tasks */
+  tk->red_wait_s += MPI_Wtime() - c.t0;   /* but timed as the reduction */
 }
 
 /* The step's task graph. Block k's pair data (P[k]) need the state of the
@@ -518,11 +506,9 @@ static void step_graph(struct sph_sim *s, int nb, int has_halo, int pending, int
     }
   }
   if (pending) { /* the updates need its time step; the pair data and rates went ahead */
-    omp_event_handle_t ev_red;
-#pragma omp task detach(ev_red) depend(out : red_in[0])
-    {}
-#pragma omp task depend(in : walls_in[0]) firstprivate(ev_red)
-    poll_reduction(s, ev_red, halo_polls, time_runs);
+#pragma omp task depend(iterator(j = 0 : nb), in : R[j]) depend(in : walls_in[0]) \
+    depend(out : red_in[0])
+    complete_reduction(s, time_runs);
     for (int k = 0; k < nb; k++) {
       const int km = k > 0 ? k - 1 : k, kp = k + 1 < nb ? k + 1 : k;
 #pragma omp task depend(in : R[km], R[kp], red_in[0]) depend(inout : R[k])
@@ -661,7 +647,7 @@ double step_advance(struct sph_sim *s, int time_runs) {
   double t_halo = 0.0;
   double t0 = MPI_Wtime();
   tk->spec_abort = 0;
-  tk->red_poll_s = 0.0;
+  tk->red_wait_s = 0.0;
   if (!pending) step_clock(s, time_runs);
   if (!tasks) {
     const size_t b = sim_owned_begin(s), e = sim_owned_end(s);
@@ -706,14 +692,14 @@ double step_advance(struct sph_sim *s, int time_runs) {
     }
     double halo_busy1 = 0.0;
     for (int t = 0; t < tk->nthreads; t++) halo_busy1 += tk->busy[t][SPH_PHASE_HALO];
-    t_halo += halo_busy1 - halo_busy0 - tk->red_poll_s; /* the reduction's poll is its own */
+    t_halo += halo_busy1 - halo_busy0 - tk->red_wait_s; /* the reduction's wait is its own */
     measure_cell_cost(s, nb);
   }
   if (pending) {
-    s->timers.reduction += tk->red_poll_s;
+    s->timers.reduction += tk->red_wait_s;
     if (tk->spec_abort) { /* stale lists or a failure: its consequences, then the step again */
       s->timers.halo += t_halo;
-      s->timers.compute += (MPI_Wtime() - t0) - t_halo - tk->red_poll_s;
+      s->timers.compute += (MPI_Wtime() - t0) - t_halo - tk->red_wait_s;
       reduction_finish(s, (const struct step_reduction *)tk->red_buf);
       tk->redone++;
       return step_advance(s, time_runs); /* nothing in flight now: the plain step */
@@ -743,7 +729,7 @@ double step_advance(struct sph_sim *s, int time_runs) {
     double t5 = MPI_Wtime();
     s->timers.halo += t_halo;
     s->timers.reduction += t5 - t4;
-    s->timers.compute += (t4 - t0) - t_halo - tk->red_poll_s;
+    s->timers.compute += (t4 - t0) - t_halo - tk->red_wait_s;
     return tk->t_new;
   }
   MPI_Allreduce(MPI_IN_PLACE, tk->red_buf, red_count, MPI_DOUBLE, MPI_MAX, s->comm);
@@ -751,7 +737,7 @@ double step_advance(struct sph_sim *s, int time_runs) {
   reduction_consume(s, red, tk->red_step);
   s->timers.halo += t_halo;
   s->timers.reduction += t5 - t4;
-  s->timers.compute += (t4 - t0) - t_halo - tk->red_poll_s;
+  s->timers.compute += (t4 - t0) - t_halo - tk->red_wait_s;
   reduction_finish(s, red);
   return tk->t_new;
 }

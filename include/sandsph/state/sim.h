@@ -166,7 +166,7 @@ struct sph_tasks {
   long red_step;            /* total_steps after the step it belongs to */
   double t_new;             /* the time at the end of the step (once its dt is known) */
   int spec_abort;           /* the steps' rates went ahead on stale lists: redo */
-  double red_poll_s;        /* this step's time in the reduction's poll tasks */
+  double red_wait_s;        /* this step's time in the reduction's completing task */
   long overlapped, redone;  /* steps that overlapped their predecessor's reduction; redone */
 };
 

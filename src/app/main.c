@@ -54,15 +54,15 @@ static int print_summary(const char *dir) {
   summary_script(script, sizeof script);
   const char *py = access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
   if (access(script, R_OK) != 0) {
-    fprintf(stderr, "sandsph: no summary: %s not found (install sandsph, or set "
-                    "SANDSPH_TOOLS_DIR to a tools/ folder)\n", script);
+    sph_report_error("no summary: %s not found (install sandsph, or set "
+                     "SANDSPH_TOOLS_DIR to a tools/ folder)", script);
     return -1;
   }
   fflush(stdout);
   char *args[] = {(char *)py, script, (char *)dir, NULL};
   pid_t pid;
   if (posix_spawnp(&pid, py, NULL, NULL, args, environ) != 0) {
-    fprintf(stderr, "sandsph: no summary: cannot start %s\n", py);
+    sph_report_error("no summary: cannot start %s", py);
     return -1;
   }
   int st = 0;
@@ -109,10 +109,8 @@ static void usage(FILE *f) {
 }
 
 static int bad_usage(const char *msg, const char *arg) {
-  if (sph_rank() == 0) {
-    fprintf(stderr, "sandsph: %s%s%s\n", msg, arg ? ": " : "", arg ? arg : "");
-    fprintf(stderr, "try 'sandsph --help'\n");
-  }
+  if (sph_rank() == 0)
+    sph_report_error("%s%s%s\ntry 'sandsph --help'", msg, arg ? ": " : "", arg ? arg : "");
   MPI_Finalize();
   return sph_exit_bad_input;
 }
@@ -264,8 +262,8 @@ int main(int argc, char **argv) {
   }
   if (exists && !force && !restart) {
     if (sph_rank() == 0)
-      fprintf(stderr, "sandsph: %s already holds a run; use --force to overwrite or "
-                      "--output for another directory\n", sim.cfg.output_dir);
+      sph_report_error("%s already holds a run; use --force to overwrite or "
+                       "--output for another directory", sim.cfg.output_dir);
     simulation_free(&sim);
     MPI_Finalize();
     return sph_exit_bad_input;
@@ -284,9 +282,10 @@ int main(int argc, char **argv) {
       if (sph_rank() == 0) snprintf(ckpt, sizeof ckpt, "%s", cands[k]);
       MPI_Bcast(ckpt, sizeof ckpt, MPI_CHAR, 0, MPI_COMM_WORLD);
       rc = checkpoint_read(&sim, ckpt);
-      if (rc == 2 && sph_rank() == 0)
-        fprintf(stderr, "sandsph: --restart: skipping %s%s\n", ckpt,
-                k + 1 < ncand ? "; trying the previous checkpoint" : "; no older one is left");
+      if (rc == 2 && k + 1 < ncand)
+        sph_warning("--restart: skipping %s; trying the previous checkpoint", ckpt); /* rank 0 */
+      else if (rc == 2 && sph_rank() == 0)
+        sph_report_error("--restart: skipping %s; no older one is left", ckpt);
     }
     if (sph_rank() == 0) {
       for (int k = 0; k < ncand; k++) free(cands[k]);

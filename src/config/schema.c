@@ -1,9 +1,9 @@
 /* The input schema: every section and key with its type, unit, default,
- * range and one-line description. config.c parses and validates against
- * it and docs/config.md is generated from it, so this table is the single
- * place where a key is defined. Defaults are written as text and go
- * through the same parser as the file, so the documented default is the
- * applied one. */
+ * range and one-line description. The loader (src/config/) parses and
+ * checks against it and docs/config.md is generated from it, so this
+ * table is the single place where a key is defined. Defaults are written
+ * as text and go through the same parser as the file, so the documented
+ * default is the applied one. */
 #include "sandsph/config/config.h"
 
 #include <stddef.h>
@@ -59,6 +59,9 @@ static const struct config_enum_name dp_match_names[] = {
     {"compression_cone", sph_dp_compression_cone},
     {"plane_strain_flow", sph_dp_plane_strain_flow},
     {NULL, 0}};
+static const struct config_enum_name momentum_correction_names[] = {
+    {"none", sph_mc_none}, {"bonet_lok", sph_mc_bonet_lok},
+    {"consistent", sph_mc_consistent}, {NULL, 0}};
 static const struct config_enum_name region_shape_names[] = {
     {"box", sph_shape_box}, {"polygon", sph_shape_polygon}, {NULL, 0}};
 /* The wall shapes: filled in by config_register_plugin (walls/shapes.c). */
@@ -171,6 +174,20 @@ static const struct config_key sph_keys[] = {
     {.name = "bonet_lok", BOOL, .unit = "", .def = "true",
      .offset = CFG(bonet_lok),
      .doc = "Bonet-Lok gradient correction in the continuity equation and velocity gradient"},
+    {.name = "momentum_correction", ENUM(momentum_correction_names), .unit = "", .def = "none",
+     .offset = CFG(momentum_correction),
+     .doc = "the kernel gradient of the momentum equation: none (Bui's form, uncorrected), "
+            "bonet_lok (each particle's stress with its own Bonet-Lok matrix, (S_a L_a + "
+            "S_b L_b) gradW, Bonet & Lok 1999: antisymmetric pair forces, momentum "
+            "conserved) or consistent ((sig_b - sig_a) L_a gradW / rho_a: exact for a linear "
+            "stress, momentum not conserved; blows up on the tilting table: for tests); one "
+            "rank only (docs/theory.md)"},
+    {.name = "hourglass", DOUBLE, .unit = "", .def = "0", IN(0, 10),
+     .offset = CFG(hourglass),
+     .doc = "hourglass control: a viscosity on the part of a pair's relative velocity that "
+            "the particles' velocity gradients (of the last step) do not predict, this "
+            "coefficient times Monaghan's linear term; 0 = off; one rank only "
+            "(docs/theory.md)"},
     {.name = "soil_repulsion", DOUBLE, .unit = "-", .def = "0", IN(0, 10),
      .offset = CFG(soil_repulsion),
      .doc = "penalty between soil particles closer than 0.3 spacing (crushed at moving wall "

@@ -11,10 +11,13 @@
 
 int nlist_enabled(void) { return getenv("SANDSPH_NO_NLIST") == NULL; }
 
-/* The walk of particle i, filtered: count (out == NULL) or fill. */
-static size_t walk(const struct sph_grid *g, const struct sph_particles *p, size_t i,
-                   double r2max, double s2, uint32_t *out, size_t *in_support) {
-  const double xi = p->xr[0][i], yi = p->xr[1][i];
+/* The walk of particle i, filtered: count (out == NULL) or fill. One
+ * source for both dimensions: `dim` is a constant at each call (walk),
+ * so the 2-D instance has no z term and no per-pair branch. */
+static inline size_t walk_dim(const int dim, const struct sph_grid *g,
+                              const struct sph_particles *p, size_t i, double r2max,
+                              double s2, uint32_t *out, size_t *in_support) {
+  const double xi = p->xr[0][i], yi = p->xr[1][i], zi = dim == 3 ? p->xr[2][i] : 0.0;
   const int soil_only = p->kind[i] != sph_kind_soil;
   size_t n = 0, ns = 0;
   struct grid_neighbour_ranges nr;
@@ -23,7 +26,11 @@ static size_t walk(const struct sph_grid *g, const struct sph_particles *p, size
     for (size_t j = nr.begin[rg]; j < nr.end[rg]; j++) {
       if (j == i || (soil_only && p->kind[j] != sph_kind_soil)) continue;
       const double dx = xi - p->xr[0][j], dy = yi - p->xr[1][j];
-      const double r2 = dx * dx + dy * dy;
+      double r2 = dx * dx + dy * dy;
+      if (dim == 3) {
+        const double dz = zi - p->xr[2][j];
+        r2 += dz * dz;
+      }
       if (r2 >= r2max) continue;
       if (out) out[n] = (uint32_t)j;
       n++;
@@ -31,6 +38,12 @@ static size_t walk(const struct sph_grid *g, const struct sph_particles *p, size
     }
   if (in_support) *in_support = ns;
   return n;
+}
+
+static size_t walk(const struct sph_grid *g, const struct sph_particles *p, size_t i,
+                   double r2max, double s2, uint32_t *out, size_t *in_support) {
+  return g->dim == 3 ? walk_dim(3, g, p, i, r2max, s2, out, in_support)
+                     : walk_dim(2, g, p, i, r2max, s2, out, in_support);
 }
 
 /* The vector layout of the lists of the owned soil (walls = 0) or of the
@@ -57,7 +70,7 @@ static void build_groups(struct nlist_groups *gr, const struct sph_nlist *nl,
                          const struct sph_grid *g, const struct sph_particles *p, int walls) {
   const int L = NLIST_LANES;
   size_t maxcol = 0;
-  for (int col = 0; col < g->nxo; col++) {
+  for (int col = 0; col < g->ncols_owned; col++) {
     const size_t c = grid_column_end(g, col) - grid_column_begin(g, col);
     if (c > maxcol) maxcol = c;
   }
@@ -66,7 +79,7 @@ static void build_groups(struct nlist_groups *gr, const struct sph_nlist *nl,
   size_t ng = 0, rows = 0;
   for (int pass = 0; pass < 2; pass++) {
     ng = rows = 0;
-    for (int col = 0; col < g->nxo; col++) {
+    for (int col = 0; col < g->ncols_owned; col++) {
       const size_t b = grid_column_begin(g, col), e = grid_column_end(g, col);
       /* the column's particles of this kind; walls by decreasing list
        * length, so that a group's lanes have lists of similar length */

@@ -24,7 +24,8 @@ void geostatic_residual(struct sph_sim *s, double *a_rms, double *a_max) {
     if (p->kind[i] == sph_kind_soil) p->v[0][i] = p->v[1][i] = 0.0;
   const size_t b = sim_owned_begin(s), e = sim_owned_end(s);
   halo_exchange(s, halo_state);
-  walls_extrapolate(s, b, e);
+  const struct walls_extrapolate_in wx = walls_extrapolate_input(s);
+  walls_extrapolate(&wx, b, e);
   halo_exchange(s, halo_walls);
   sph_rates_prepare(s, 0, p->n);
   sph_rates_compute(s, b, e);

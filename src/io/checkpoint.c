@@ -148,10 +148,10 @@ static int processes_unpack(struct sph_sim *s, const char *text) {
   int status = 0;
   if (!*text && s->cfg.nprocesses > 0) { /* physics would allow it; the output cannot */
     if (s->rank == 0)
-      fprintf(stderr, "sandsph: --restart: the checkpoint's run has no [process] section, so "
-                      "its series.csv has no particle-ledger columns to continue; add a process "
-                      "on restart only to a run that had one from the start (one that starts "
-                      "late will do)\n");
+      sph_report_error("--restart: the checkpoint's run has no [process] section, so "
+                       "its series.csv has no particle-ledger columns to continue; add a process "
+                       "on restart only to a run that had one from the start (one that starts "
+                       "late will do)");
     return 1;
   }
   for (int k = 0; k < s->cfg.nprocesses; k++) {
@@ -176,9 +176,9 @@ static int processes_unpack(struct sph_sim *s, const char *text) {
     *st = (struct sph_process_state){.next_due = pc->start};
     if (s->stage == sph_stage_push && pc->start < pos - 1e-12) {
       if (s->rank == 0)
-        fprintf(stderr, "sandsph: --restart: [process.%s] is not in the checkpoint and starts "
-                        "at %s %g, before the checkpoint's %g: it would have acted already. "
-                        "A process added on restart must have start >= %g\n", pc->name,
+        sph_report_error("--restart: [process.%s] is not in the checkpoint and starts "
+                         "at %s %g, before the checkpoint's %g: it would have acted already. "
+                         "A process added on restart must have start >= %g", pc->name,
                 pc->every == sph_every_time ? "time" : "shortening", pc->start, pos, pos);
       status = 1;
     }
@@ -252,9 +252,9 @@ int checkpoint_write(struct sph_sim *s, const char *run_dir, const char *config_
                          (config_text ? (double)strlen(config_text) : 0.0);
     char why[SPH_PATH_MAX + 160] = "";
     if (s->rank == 0 && h5_space_check(dir, bytes, why, sizeof why)) {
-      fprintf(stderr, "sandsph: error: no checkpoint at step %ld: not enough free space (disk "
-                      "full?): %s; the previous checkpoints "
-                      "are intact\n", s->total_steps, why);
+      sph_report_error("no checkpoint at step %ld: not enough free space (disk "
+                       "full?): %s; the previous checkpoints "
+                       "are intact", s->total_steps, why);
       status = 1;
     }
     MPI_Bcast(&status, 1, MPI_INT, 0, s->comm);
@@ -318,8 +318,8 @@ int checkpoint_write(struct sph_sim *s, const char *run_dir, const char *config_
   }
   if (!ok) { /* closing a file that failed on some rank can hang: stop here */
     if (s->rank == 0) {
-      fprintf(stderr, "sandsph: error: writing checkpoint %s failed at step %ld (disk full?); "
-                      "the previous checkpoints are intact\n", path, s->total_steps);
+      sph_report_error("writing checkpoint %s failed at step %ld (disk full?); "
+                       "the previous checkpoints are intact", path, s->total_steps);
       unlink(tmp);
     }
     fflush(stderr);
@@ -368,7 +368,7 @@ int checkpoint_candidates(const char *dir_or_file, char ***paths) {
   struct stat st;
   *paths = NULL;
   if (stat(dir_or_file, &st) != 0) {
-    fprintf(stderr, "sandsph: --restart %s: %s\n", dir_or_file, strerror(errno));
+    sph_report_error("--restart %s: %s", dir_or_file, strerror(errno));
     return 0;
   }
   if (S_ISREG(st.st_mode)) {
@@ -390,7 +390,7 @@ int checkpoint_candidates(const char *dir_or_file, char ***paths) {
     free(names[i]);
   }
   free(names);
-  if (!k) fprintf(stderr, "sandsph: --restart %s: no checkpoint in %s\n", dir_or_file, dir);
+  if (!k) sph_report_error("--restart %s: no checkpoint in %s", dir_or_file, dir);
   return k;
 }
 
@@ -417,11 +417,11 @@ static int check_columns(const struct sph_particles *p, hid_t file, const char *
     if (sp >= 0) H5Sclose(sp);
     if (d >= 0) H5Dclose(d);
     if (d < 0 || rank != 1) {
-      fprintf(stderr, "sandsph: --restart: %s: dataset %s is missing or damaged\n", path, name);
+      sph_report_error("--restart: %s: dataset %s is missing or damaged", path, name);
       return 2;
     }
     if ((long long)dims != total) {
-      fprintf(stderr, "sandsph: --restart: %s: dataset %s holds %llu values for %lld particles\n",
+      sph_report_error("--restart: %s: dataset %s holds %llu values for %lld particles",
               path, name, (unsigned long long)dims, total);
       return 2;
     }
@@ -431,15 +431,15 @@ static int check_columns(const struct sph_particles *p, hid_t file, const char *
   int status = h5_column_read(file, "gid", H5T_NATIVE_INT64, gid, 0, (hsize_t)total, H5P_DEFAULT)
                    ? 2 : 0;
   if (status)
-    fprintf(stderr, "sandsph: --restart: %s: dataset gid is damaged (failed its Fletcher32 "
-                    "checksum or cannot be read)\n", path);
+    sph_report_error("--restart: %s: dataset gid is damaged (failed its Fletcher32 "
+                     "checksum or cannot be read)", path);
   for (long long i = 0; !status && i < total; i++) {
     if (gid[i] < 0 || gid[i] >= gid_end) {
-      fprintf(stderr, "sandsph: --restart: %s: particle %lld has id %lld, outside 0..%lld\n", path,
+      sph_report_error("--restart: %s: particle %lld has id %lld, outside 0..%lld", path,
               i, (long long)gid[i], gid_end - 1);
       status = 2;
     } else if (seen[gid[i]]++) {
-      fprintf(stderr, "sandsph: --restart: %s: id %lld is held by two particles\n", path,
+      sph_report_error("--restart: %s: id %lld is held by two particles", path,
               (long long)gid[i]);
       status = 2;
     }
@@ -468,14 +468,14 @@ int checkpoint_read(struct sph_sim *s, const char *path) {
     char *ver = file >= 0 ? h5_attr_string_read(file, "version") : NULL;
     char *cmp = NULL;
     if (file < 0) {
-      fprintf(stderr, "sandsph: --restart: %s cannot be opened as HDF5 (damaged or cut)\n", path);
+      sph_report_error("--restart: %s cannot be opened as HDF5 (damaged or cut)", path);
       status = 2;
     } else if (!(cmp = h5_attr_string_read(file, "complete")) || strcmp(cmp, "yes")) {
-      fprintf(stderr, "sandsph: --restart: %s is not a complete checkpoint\n", path);
+      sph_report_error("--restart: %s is not a complete checkpoint", path);
       status = 2;
     } else if (!fmt || strcmp(fmt, CKPT_FORMAT)) {
-      fprintf(stderr, "sandsph: --restart: %s has format '%s' (written by sandsph %s); this "
-                      "sandsph (%s) reads '%s' only\n", path, fmt ? fmt : "?", ver ? ver : "?",
+      sph_report_error("--restart: %s has format '%s' (written by sandsph %s); this "
+                       "sandsph (%s) reads '%s' only", path, fmt ? fmt : "?", ver ? ver : "?",
               SANDSPH_GIT_VERSION, CKPT_FORMAT);
       status = 1;
     } else {
@@ -488,12 +488,13 @@ int checkpoint_read(struct sph_sim *s, const char *path) {
       int nd = bad ? 0 : config_diff(saved, &s->cfg, report, sizeof report);
       free(saved);
       if (bad) {
-        fprintf(stderr, "sandsph: --restart: the configuration stored in %s is not valid for "
-                        "this sandsph (%s)\n", path, SANDSPH_GIT_VERSION);
+        sph_report_error("--restart: the configuration stored in %s is not valid for "
+                         "this sandsph (%s)", path, SANDSPH_GIT_VERSION);
         status = 1;
       } else if (nd) {
-        fprintf(stderr, "sandsph: --restart: the config differs from the checkpoint's in %d "
-                        "key(s) that change the physics:\n%s", nd, report);
+        const int len = (int)strlen(report); /* its lines end in \n: not the last */
+        sph_report_error("--restart: the config differs from the checkpoint's in %d "
+                         "key(s) that change the physics:\n%.*s", nd, len - 1, report);
         status = 1;
       }
       hid_t a = H5Aopen(file, "state", H5P_DEFAULT);
@@ -501,7 +502,7 @@ int checkpoint_read(struct sph_sim *s, const char *path) {
       hssize_t nst = asp >= 0 ? H5Sget_simple_extent_npoints(asp) : -1;
       if (asp >= 0) H5Sclose(asp);
       if (!status && (a < 0 || nst < 1 || nst > C_COUNT || H5Aread(a, H5T_NATIVE_DOUBLE, st) < 0)) {
-        fprintf(stderr, "sandsph: --restart: %s: the run state attribute is damaged\n", path);
+        sph_report_error("--restart: %s: the run state attribute is damaged", path);
         status = 2;
       }
       if (a >= 0) H5Aclose(a);
@@ -509,7 +510,7 @@ int checkpoint_read(struct sph_sim *s, const char *path) {
       if (!status && H5Aexists(file, "state_checksum") > 0) { /* older files have none */
         hid_t c = H5Aopen(file, "state_checksum", H5P_DEFAULT);
         if (c < 0 || H5Aread(c, H5T_NATIVE_ULLONG, &sum) < 0 || sum != state_checksum(st, (int)nst)) {
-          fprintf(stderr, "sandsph: --restart: %s: the run state fails its checksum\n", path);
+          sph_report_error("--restart: %s: the run state fails its checksum", path);
           status = 2;
         }
         if (c >= 0) H5Aclose(c);
@@ -518,7 +519,7 @@ int checkpoint_read(struct sph_sim *s, const char *path) {
       hid_t sp = d >= 0 ? H5Dget_space(d) : -1;
       hsize_t dims = 0;
       if (sp < 0 || H5Sget_simple_extent_dims(sp, &dims, NULL) != 1) {
-        if (!status) fprintf(stderr, "sandsph: --restart: %s: dataset gid is damaged\n", path);
+        if (!status) sph_report_error("--restart: %s: dataset gid is damaged", path);
         status = status ? status : 2;
       }
       total = (long long)dims;
@@ -527,7 +528,7 @@ int checkpoint_read(struct sph_sim *s, const char *path) {
       /* ids are below the ledger's next id (0 .. total - 1 without processes) */
       gid_end = st[C_NEXT_GID] >= 0 ? (long long)st[C_NEXT_GID] : total;
       if (!status && gid_end < total) {
-        fprintf(stderr, "sandsph: --restart: %s: %lld particles but ids end at %lld\n", path,
+        sph_report_error("--restart: %s: %lld particles but ids end at %lld", path,
                 total, gid_end);
         status = 2;
       }
@@ -588,11 +589,11 @@ int checkpoint_read(struct sph_sim *s, const char *path) {
   if (!all_ok || bad_ids) {
     if (s->rank == 0) {
       if (!all_ok)
-        fprintf(stderr, "sandsph: --restart: %s: a dataset is damaged (failed its Fletcher32 "
-                        "checksum or cannot be read)\n", path);
+        sph_report_error("--restart: %s: a dataset is damaged (failed its Fletcher32 "
+                         "checksum or cannot be read)", path);
       else
-        fprintf(stderr, "sandsph: --restart: %s: %ld particles with impossible kind, material, "
-                        "wall or id\n", path, bad_ids);
+        sph_report_error("--restart: %s: %ld particles with impossible kind, material, "
+                         "wall or id", path, bad_ids);
     }
     p->n = p->n_owned = 0;
     return 2;

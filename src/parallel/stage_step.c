@@ -8,5 +8,6 @@ void stage_step(struct sph_sim *s) {
   const double t_new = step_advance(s, s->stage == sph_stage_push);
   s->time = t_new;
   if (s->cfg.gravity_tilt_rate != 0.0) sim_set_gravity(s, s->time);
-  walls_update(s, s->time, &s->shortening); /* the wall particles moved in the step */
+  /* the wall particles moved in the step */
+  walls_update(sim_walls(s), sim_wall_time(s, s->time), &s->shortening);
 }

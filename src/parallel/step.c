@@ -138,7 +138,7 @@ static void block_finish(struct sph_sim *s, size_t b, size_t e, double t_new, do
   const double *dom = s->cfg.domain;
   const int periodic = s->cfg.periodic_x;
   struct sph_wall_pose pose[SPH_MAX_WALLS];
-  walls_motion_all(s, t_new, pose);
+  walls_motion_all(sim_walls(s), sim_wall_time(s, t_new), pose);
   double m0 = 0.0, m1 = 0.0, m2 = 0.0, m3 = 0.0;
   int suspect = 0;
   for (size_t i = b; i < e; i++) {
@@ -295,7 +295,8 @@ static void prepare_block(struct sph_sim *s, int k) {
   struct task_clock c = task_start();
   size_t b, e;
   block_range(s, k, &b, &e);
-  walls_extrapolate(s, b, e);
+  const struct walls_extrapolate_in wx = walls_extrapolate_input(s);
+  walls_extrapolate(&wx, b, e);
   artificial_stress_compute(s, b, e);
   sph_rates_prepare(s, b, e);
   task_stop(s, c, SPH_PHASE_PREPARE, k, 1);
@@ -361,7 +362,8 @@ static void update_block(struct sph_sim *s, int k) {
   struct task_clock c = task_start();
   size_t b, e;
   block_range(s, k, &b, &e);
-  s->integrator->advance(s, b, e);
+  const struct sph_advance_in in = integrator_input(s);
+  s->integrator->advance(&in, b, e);
   block_finish(s, b, e, s->par.tasks.t_new, s->par.tasks.maxima[k], &s->par.tasks.bad[k]);
   task_stop(s, c, SPH_PHASE_UPDATE, k, 1);
 }
@@ -427,7 +429,7 @@ void step_settle(struct sph_sim *s) {
 /* The time step once the maxima it needs are reduced, and the time at the
  * end of the step (push time runs in the push stage only). */
 static void step_clock(struct sph_sim *s, int time_runs) {
-  s->dt = timestep_compute(s);
+  s->dt = timestep_compute(&s->cfg, s->h, s->c_max, s->v_max, s->a_max);
   s->par.tasks.t_new = time_runs ? s->time + s->dt : s->time;
 }
 
@@ -653,14 +655,16 @@ double step_advance(struct sph_sim *s, int time_runs) {
     const size_t b = sim_owned_begin(s), e = sim_owned_end(s);
     halo_exchange(s, halo_state);
     double t1 = MPI_Wtime();
-    walls_extrapolate(s, b, e);
+    const struct walls_extrapolate_in wx = walls_extrapolate_input(s);
+    walls_extrapolate(&wx, b, e);
     double t2 = MPI_Wtime();
     halo_exchange(s, halo_walls);
     t_halo = (t1 - t0) + (MPI_Wtime() - t2);
     artificial_stress_compute(s, 0, p->n);
     sph_rates_prepare(s, 0, p->n);
     sph_rates_compute(s, b, e);
-    s->integrator->advance(s, b, e);
+    const struct sph_advance_in in = integrator_input(s);
+    s->integrator->advance(&in, b, e);
     block_finish(s, b, e, tk->t_new, mx[0], &bad[0]);
     for (int k = 1; k < nb; k++) {
       mx[k][0] = mx[k][1] = mx[k][2] = mx[k][3] = 0.0;

@@ -132,7 +132,8 @@ static void wall_pair(const struct wf_ctx *c, size_t i, size_t j, double ci, dou
 static void prepare(struct sph_sim *s) {
   const size_t b = sim_owned_begin(s), e = sim_owned_end(s);
   halo_exchange(s, halo_state);
-  walls_extrapolate(s, b, e);
+  const struct walls_extrapolate_in wx = walls_extrapolate_input(s);
+  walls_extrapolate(&wx, b, e);
   halo_exchange(s, halo_walls);
   artificial_stress_compute(s, 0, s->p.n);
   sph_rates_prepare(s, 0, s->p.n);

@@ -62,7 +62,7 @@ static void quasi_static_check(struct sph_sim *s, const struct sph_diagnostics *
            d->step, d->time, 100.0 * d->shortening, d->kinetic_ratio, c->qs_max_kinetic_ratio,
            d->inertial, c->qs_max_inertial);
   if (c->qs_check == sph_qs_stop) sph_fail_all(s->rank == 0 ? why : NULL);
-  if (s->rank == 0) fprintf(stderr, "sandsph: warning: %s (warned once)\n", why);
+  sph_warning("%s (warned once)", why); /* rank 0 */
   s->qs.warned = 1;
 }
 
@@ -151,7 +151,7 @@ long simulation_run(struct sph_sim *s, struct sph_output *out, long max_steps) {
   }
   sim_set_gravity(s, s->time); /* a restart continues a tilt ramp */
   /* and the walls' displacement (the box contact of its first step reads it) */
-  if (resumed_in_push) walls_update(s, s->time, NULL);
+  if (resumed_in_push) walls_update(sim_walls(s), s->time, NULL);
   s->timers.halo = s->timers.compute = s->timers.rebuild = s->timers.output = 0.0; /* push stage only */
   s->timers.reduction = 0.0;
   step_reset_timers(s);

@@ -65,7 +65,7 @@ int scene_setup(struct sph_sim *s, const struct sph_config *cfg, MPI_Comm comm, 
   s->wall_rho = cfg->materials[0].density;
   s->skin = s->kern.support * cfg->neighbour_skin;
   grid_init(&s->grid, cfg->domain, s->kern.support + s->skin, cfg->periodic_x);
-  walls_init(s);
+  s->nwalls = walls_init(&s->cfg, s->walls);
   int nerr = 0;
   scene_build(s, &nerr);
   if (nerr) return nerr;
@@ -83,7 +83,8 @@ int scene_setup(struct sph_sim *s, const struct sph_config *cfg, MPI_Comm comm, 
   MPI_Query_thread(&s->par.mpi_thread_level);
   step_init(s);
   s->stage = cfg->geostatic_enabled ? sph_stage_geostatic : sph_stage_push;
-  walls_set_motion(s, 0.0, &s->shortening);
+  walls_update(sim_walls(s), 0.0, &s->shortening); /* at rest */
+  walls_move(sim_walls(s), &s->p, 0.0, sim_owned_begin(s), sim_owned_end(s));
   processes_setup(s); /* the ledger; a restart replaces it with the checkpoint's */
   return 0;
 }

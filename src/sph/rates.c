@@ -15,7 +15,14 @@
  * vector variants (rates_portable.c, rates_avx2.c, rates_avx512.c, chosen
  * at run time by core/simd.h) sum the soil 8 particles at a time, one per
  * lane, each lane over its own list in its own order with the same
- * operations: the same bits. */
+ * operations: the same bits.
+ * The corrected scheme ([sph] momentum_correction, hourglass; the
+ * instances with X = 1, so the default loop is today's) reads a second
+ * record per particle (rates_internal.h, SPH_PX_N doubles after the pair
+ * records): its Bonet-Lok matrix, summed here from the neighbours'
+ * positions and volumes before the pair loop, and its strain rate of the
+ * last step. A ghost's record is its owner's, copied along the halo's
+ * link to this rank (the periodic images): one rank only. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -31,20 +38,87 @@
 #undef RATES_W
 #undef RATES_SFX
 
+/* The corrected scheme's records, after the pair records (NULL: off). */
+static double *px_records(const struct sph_sim *s) {
+  return rates_corrected(&s->cfg) ? s->pd.rec + SPH_PD_N * s->pd.cap : NULL;
+}
+
 void sph_rates_reserve(struct sph_sim *s) {
   struct sph_pair_data *pd = &s->pd;
   const size_t n = s->p.n;
+  const int corrected = rates_corrected(&s->cfg);
+  if (corrected && s->nranks > 1)
+    sph_error("[sph] momentum_correction and hourglass run on one rank: the ghosts' "
+              "correction matrices and strain rates are not exchanged between ranks");
+  const size_t row = SPH_PD_N + (corrected ? SPH_PX_N : 0); /* doubles per particle */
   if (pd->cap < n + 1) {
     pd->cap = n + n / 8 + 16;
     free(pd->rec);
-    pd->rec = aligned_alloc(64, pd->cap * SPH_PD_N * sizeof(double));
+    pd->rec = aligned_alloc(64, pd->cap * row * sizeof(double));
     if (!pd->rec) sph_error("out of memory: pair data of %zu particles", pd->cap);
-    memset(pd->rec, 0, pd->cap * SPH_PD_N * sizeof(double)); /* the padding stays 0 */
+    memset(pd->rec, 0, pd->cap * row * sizeof(double)); /* the padding stays 0 */
   }
   /* the sentinel: r^2 = inf with every particle, so never within the support */
   double *q = pd->rec + SPH_PD_N * n;
   for (int f = 0; f < SPH_PD_N; f++) q[f] = 0.0;
   q[PD_X] = q[PD_Y] = 1e300;
+  if (corrected)
+    for (int f = 0; f < SPH_PX_N; f++) px_records(s)[SPH_PX_N * n + f] = 0.0;
+}
+
+/* The scalar instance of the corrected scheme's pass (rates_lanes.h). */
+void px_one(const struct px_ctx *c, size_t i) {
+  switch (c->k->type) {
+#define PX_CASE(name)                                                         \
+  case sph_kernel_##name: px_one_scalar(c, i, sph_kernel_##name); break;
+    SPH_KERNELS(PX_CASE)
+#undef PX_CASE
+  }
+}
+
+/* The corrected scheme's records of the soil of [begin, end) (owned):
+ * L = M^-1 with M = sum_b V_b x_jb (x) gradW (= -V F x_jb (x) x_jb:
+ * symmetric; a wall's V its lattice cell, spacing^2, so that no wall
+ * density extrapolated in the same pass is read), D = sym(l) of the last
+ * step. Reads positions, masses and densities only: those of the step's
+ * start. Over the list groups in lanes where the rates run in lanes: the
+ * same sums in the same order, the same bits. */
+static void px_records_fill(struct sph_sim *s, size_t begin, size_t end) {
+  const struct px_ctx c = {.p = &s->p, .k = &s->kern, .g = &s->grid,
+                           .nl = s->nlist.valid ? &s->nlist : NULL, .px = px_records(s),
+                           .supp2 = s->kern.support * s->kern.support,
+                           .vw = s->spacing * s->spacing, .pad = (uint32_t)s->p.n};
+  const enum sph_lanes_isa isa = sph_lanes_isa();
+  if (c.nl && isa != SPH_LANES_SCALAR) {
+    size_t g0, g1;
+    nlist_group_range(&c.nl->soil, begin, end, &g0, &g1);
+    switch (isa) {
+#if SPH_HAVE_X86_LANES
+    case SPH_LANES_AVX512: px_groups_avx512(&c, g0, g1, begin, end); return;
+    case SPH_LANES_AVX2: px_groups_avx2(&c, g0, g1, begin, end); return;
+#endif
+    default: px_groups_portable(&c, g0, g1, begin, end); return;
+    }
+  }
+SPH_PARALLEL_FOR("omp parallel for schedule(dynamic, 64)",
+  for (size_t i = begin; i < end; i++) px_one(&c, i););
+}
+
+/* The ghosts of [begin, end) take their owners' records: the links to
+ * this rank (periodic images), whose lists pair them in gid order. */
+static void px_ghosts(struct sph_sim *s, size_t begin, size_t end) {
+  double *px = px_records(s);
+  for (int k = 0; k < s->par.halo.nlinks; k++) {
+    const struct sph_halo_link *l = &s->par.halo.link[k];
+    if (l->rank != s->rank || l->nsend != l->nrecv)
+      sph_error("internal: the corrected scheme's ghosts need the halo's own-rank links");
+    for (size_t q = 0; q < l->nrecv; q++) {
+      const size_t g = l->recv[q], o = l->send[q];
+      if (g < begin || g >= end) continue;
+      if (s->p.gid[g] != s->p.gid[o]) sph_error("internal: ghost %zu is not the image of %zu", g, o);
+      memcpy(px + SPH_PX_N * g, px + SPH_PX_N * o, SPH_PX_N * sizeof(double));
+    }
+  }
 }
 
 void sph_rates_free(struct sph_sim *s) {
@@ -79,6 +153,11 @@ SPH_PARALLEL_FOR("omp parallel for schedule(static)",
     q[PD_CP] = wall ? 0.0 : s->mat[p->material[j]].c_p;
     q[PD_WALL] = wall ? 1.0 : 0.0;
   });
+  double *px = px_records(s);
+  if (!px) return;
+  const size_t oe = sim_owned_end(s) < end ? sim_owned_end(s) : end;
+  if (oe > begin) px_records_fill(s, begin, oe);
+  if (end > sim_owned_end(s)) px_ghosts(s, begin > sim_owned_end(s) ? begin : sim_owned_end(s), end);
 }
 
 void sph_rates_compute(struct sph_sim *s, size_t begin, size_t end) {
@@ -101,7 +180,8 @@ void sph_rates_compute(struct sph_sim *s, size_t begin, size_t end) {
       .rep_k = s->cfg.wall_repulsion * s->c_max * s->c_max / s->spacing,
       .con_r0 = con_r0, .con_r02 = con_r0 * con_r0,
       .con_k = s->cfg.soil_repulsion * s->c_max * s->c_max / s->spacing,
-      .bonet_lok = s->cfg.bonet_lok};
+      .bonet_lok = s->cfg.bonet_lok,
+      .mc = s->cfg.momentum_correction, .hg = s->cfg.hourglass, .px = px_records(s)};
   c.rep = c.rep_k > 0.0;
   c.con = c.con_k > 0.0;
   const enum sph_lanes_isa isa = sph_lanes_isa();
@@ -117,11 +197,15 @@ void sph_rates_compute(struct sph_sim *s, size_t begin, size_t end) {
     }
   }
   /* the kernel and the artificial stress are chosen here, once per call */
-#define RATES_LOOP(KT, ART)                                                   \
+#define RATES_LOOP(KT, ART, X)                                                \
   SPH_PARALLEL_FOR("omp parallel for schedule(dynamic, 64)",                  \
-                   for (size_t i = begin; i < end; i++) rates_one_scalar(&c, i, KT, ART);)
+                   for (size_t i = begin; i < end; i++) rates_one_scalar(&c, i, KT, ART, X);)
 #define KERNEL_DISPATCH_BODY(KT)                                              \
-  if (s->cfg.artificial_stress) { RATES_LOOP(KT, 1); } else { RATES_LOOP(KT, 0); }
+  if (c.px) {                                                                 \
+    if (s->cfg.artificial_stress) { RATES_LOOP(KT, 1, 1); } else { RATES_LOOP(KT, 0, 1); } \
+  } else {                                                                    \
+    if (s->cfg.artificial_stress) { RATES_LOOP(KT, 1, 0); } else { RATES_LOOP(KT, 0, 0); } \
+  }
   KERNEL_DISPATCH(c.k->type)
 #undef KERNEL_DISPATCH_BODY
 #undef RATES_LOOP

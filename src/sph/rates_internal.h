@@ -27,7 +27,50 @@ struct rates_ctx {
   double con_r0, con_r02, con_k; /* soil-soil contact penalty */
   int bonet_lok;
   int rep, con; /* rep_k > 0, con_k > 0 */
+  /* the corrected scheme (rates_lanes.h's instances with X = 1) */
+  int mc;             /* enum sph_momentum_correction */
+  double hg;          /* hourglass coefficient, 0 = off */
+  const double *px;   /* its records (SPH_PX_N per particle), NULL when off */
 };
+
+/* The corrected scheme's record of a soil particle, after the pair
+ * records (sph_rates_prepare): its Bonet-Lok matrix L = M^-1 of the
+ * momentum correction (symmetric; I where M is near singular) and the
+ * symmetric part D of its velocity gradient of the last step (hourglass
+ * control). A ghost's is its owner's (one rank: the periodic images). */
+enum { PX_LXX, PX_LYY, PX_LXY, PX_DXX, PX_DYY, PX_DXY, SPH_PX_USED, SPH_PX_N = 8 };
+/* What the pass that fills those records reads (sph_rates_prepare). */
+struct px_ctx {
+  const struct sph_particles *p;
+  const struct sph_kernel *k;
+  const struct sph_grid *g;
+  const struct sph_nlist *nl; /* NULL: the cell walk */
+  double *px;
+  double supp2, vw;           /* support^2; a wall's volume, spacing^2 */
+  uint32_t pad;               /* the padding index of the list groups (n) */
+};
+
+/* Particle i's record from its sums m = M (xx yy xy): L = M^-1 where
+ * |det M| > 0.25 (mp_bonet_lok's guard), else I; D = sym(l) of the last
+ * step. One source for every instance, so the same bits. */
+static inline void px_finish(const struct px_ctx *c, size_t i, double mxx, double myy,
+                             double mxy) {
+  double *e = c->px + SPH_PX_N * i;
+  const double det = mxx * myy - mxy * mxy;
+  if (det > 0.25 || det < -0.25) {
+    e[PX_LXX] = myy / det; e[PX_LYY] = mxx / det; e[PX_LXY] = -mxy / det;
+  } else {
+    e[PX_LXX] = 1.0; e[PX_LYY] = 1.0; e[PX_LXY] = 0.0;
+  }
+  e[PX_DXX] = c->p->l[0][i];
+  e[PX_DYY] = c->p->l[3][i];
+  e[PX_DXY] = 0.5 * (c->p->l[1][i] + c->p->l[2][i]);
+}
+
+/* [sph] momentum_correction or hourglass set: the X = 1 instances */
+static inline int rates_corrected(const struct sph_config *cfg) {
+  return cfg->momentum_correction != sph_mc_none || cfg->hourglass > 0.0;
+}
 
 /* Particle i's sums over its neighbours, and its own values the rates
  * need. */
@@ -61,5 +104,12 @@ void rates_groups_portable(const struct rates_ctx *c, size_t g0, size_t g1, size
 void rates_groups_avx2(const struct rates_ctx *c, size_t g0, size_t g1, size_t begin, size_t end);
 void rates_groups_avx512(const struct rates_ctx *c, size_t g0, size_t g1, size_t begin,
                          size_t end);
+/* The records of the corrected scheme of the soil groups [g0, g1) likewise
+ * (the particles in [begin, end) of a group that straddles it one by one). */
+void px_groups_portable(const struct px_ctx *c, size_t g0, size_t g1, size_t begin, size_t end);
+void px_groups_avx2(const struct px_ctx *c, size_t g0, size_t g1, size_t begin, size_t end);
+void px_groups_avx512(const struct px_ctx *c, size_t g0, size_t g1, size_t begin, size_t end);
+/* One soil particle's (the W = 1 instance of rates.c). */
+void px_one(const struct px_ctx *c, size_t i);
 
 #endif

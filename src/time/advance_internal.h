@@ -16,10 +16,11 @@
  * velocity into the wall (relative to the wall). The Adami wall stress
  * keeps soil away from walls in normal states; this catches the squeeze at
  * the corner between a mobile wall and the base. Returns 1 if moved. */
-static inline int wall_contact(const struct sph_sim *s, double *x, double *y, double *vx, double *vy) {
+static inline int wall_contact(const struct sph_wall_set *ws, double *x, double *y, double *vx,
+                               double *vy) {
   int moved = 0;
-  for (int w = 0; w < s->nwalls; w++) {
-    const struct sph_wall *rw = &s->walls[w];
+  for (int w = 0; w < ws->n; w++) {
+    const struct sph_wall *rw = &ws->w[w];
     if (!rw->is_box) continue;
     const double x0 = rw->box[0] + rw->disp[0], x1 = rw->box[1] + rw->disp[0];
     const double y0 = rw->box[2] + rw->disp[1], y1 = rw->box[3] + rw->disp[1];
@@ -37,13 +38,15 @@ static inline int wall_contact(const struct sph_sim *s, double *x, double *y, do
   return moved;
 }
 
-/* ADVANCE_BLOCKS(sfx) defines advance_blocks_<sfx>(s, begin, end): the
+/* ADVANCE_BLOCKS(sfx) defines advance_blocks_<sfx>(in, begin, end): the
  * blocks of 8 particles whose soil has one material as lanes (instance
  * advance_<sfx>), the others (mixed blocks) and the tail one by one
- * (advance_one); returns the wall contacts. */
+ * (advance_one); returns the wall contacts. The loops read a local copy
+ * of the input (its pointers stay in registers). */
 #define ADVANCE_BLOCKS(SFX)                                                   \
-  long advance_blocks_##SFX(struct sph_sim *s, size_t begin, size_t end) {    \
-    struct sph_particles *p = &s->p;                                          \
+  long advance_blocks_##SFX(const struct sph_advance_in *in_, size_t begin, size_t end) { \
+    const struct sph_advance_in in = *in_;                                    \
+    struct sph_particles *p = in.p;                                           \
     long contacts = 0;                                                        \
     const size_t nblk = (end - begin) / SPH_LANES;                            \
     SPH_PARALLEL_FOR("omp parallel for schedule(static) reduction(+ : contacts)",      \
@@ -59,21 +62,21 @@ static inline int wall_contact(const struct sph_sim *s, double *x, double *y, do
       }                                                                       \
       if (!bits) continue;                                                    \
       if (!mixed) {                                                           \
-        contacts += advance_##SFX(s, i0, lane8_mask_bits(bits), &s->mat[mat]); \
+        contacts += advance_##SFX(&in, i0, lane8_mask_bits(bits), &in.mat[mat]); \
         continue;                                                             \
       }                                                                       \
       for (int l = 0; l < SPH_LANES; l++)                                     \
         if (bits & (1u << l))                                                 \
-          contacts += advance_one(s, i0 + l, 1, &s->mat[p->material[i0 + l]]); \
+          contacts += advance_one(&in, i0 + l, 1, &in.mat[p->material[i0 + l]]); \
     });                                                                         \
     for (size_t i = begin + SPH_LANES * nblk; i < end; i++)                   \
       if (p->kind[i] == sph_kind_soil)                                        \
-        contacts += advance_one(s, i, 1, &s->mat[p->material[i]]);            \
+        contacts += advance_one(&in, i, 1, &in.mat[p->material[i]]);          \
     return contacts;                                                          \
   }
 
-long advance_blocks_portable(struct sph_sim *s, size_t begin, size_t end);
-long advance_blocks_avx2(struct sph_sim *s, size_t begin, size_t end);
-long advance_blocks_avx512(struct sph_sim *s, size_t begin, size_t end);
+long advance_blocks_portable(const struct sph_advance_in *in, size_t begin, size_t end);
+long advance_blocks_avx2(const struct sph_advance_in *in, size_t begin, size_t end);
+long advance_blocks_avx512(const struct sph_advance_in *in, size_t begin, size_t end);
 
 #endif

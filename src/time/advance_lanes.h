@@ -3,7 +3,7 @@
  * ADV_W 1 (double: the scalar update of one particle, the reference) or
  * SPH_LANES (lane8: 8 consecutive particles, one per lane), ADV_SFX the
  * suffix of its name, at W = 8 ADV_ISA its enum sph_lanes_isa.
- * advance_<sfx>(s, i0, lanes, m) updates the soil
+ * advance_<sfx>(in, i0, lanes, m) updates the soil
  * lanes `lanes` of i0 .. i0 + W - 1, all of material m, and returns the
  * wall contacts. A lane inside a box wall takes the scalar wall_contact
  * (as the scalar update does: it tests the same); the model's update8 of
@@ -29,10 +29,10 @@
 #endif
 
 static inline __attribute__((always_inline)) long
-ADV_CAT(advance, ADV_SFX)(struct sph_sim *s, size_t i0, const AM lanes,
+ADV_CAT(advance, ADV_SFX)(const struct sph_advance_in *in, size_t i0, const AM lanes,
                           const struct sph_material *m) {
-  struct sph_particles *p = &s->p;
-  const double dt = s->dt;
+  struct sph_particles *p = in->p;
+  const double dt = in->dt;
   const AL vx = lane_load(p->v[0] + i0) + dt * lane_load(p->a[0] + i0);
   const AL vy = lane_load(p->v[1] + i0) + dt * lane_load(p->a[1] + i0);
   const AL x = lane_load(p->x[0] + i0) + dt * vx;
@@ -42,8 +42,8 @@ ADV_CAT(advance, ADV_SFX)(struct sph_sim *s, size_t i0, const AM lanes,
   lane_store_if(lanes, p->x[0] + i0, x);
   lane_store_if(lanes, p->x[1] + i0, y);
   AM inside = lanes & 0; /* no lane */
-  for (int w = 0; w < s->nwalls; w++) {
-    const struct sph_wall *rw = &s->walls[w];
+  for (int w = 0; w < in->walls.n; w++) {
+    const struct sph_wall *rw = &in->walls.w[w];
     if (!rw->is_box) continue;
     const double x0 = rw->box[0] + rw->disp[0], x1 = rw->box[1] + rw->disp[0];
     const double y0 = rw->box[2] + rw->disp[1], y1 = rw->box[3] + rw->disp[1];
@@ -54,10 +54,10 @@ ADV_CAT(advance, ADV_SFX)(struct sph_sim *s, size_t i0, const AM lanes,
   if (lane_any(inside))
     for (int l = 0; l < ADV_W; l++)
       if (lane_mask_lane(inside, l))
-        contacts += wall_contact(s, &p->x[0][i0 + l], &p->x[1][i0 + l], &p->v[0][i0 + l],
+        contacts += wall_contact(&in->walls, &p->x[0][i0 + l], &p->x[1][i0 + l], &p->v[0][i0 + l],
                                  &p->v[1][i0 + l]);
   AL rho = lane_load(p->rho + i0) + dt * lane_load(p->drho + i0);
-  const double lo = s->cfg.density_min * m->rho0, hi = s->cfg.density_max * m->rho0;
+  const double lo = in->density_min * m->rho0, hi = in->density_max * m->rho0;
   rho = lane_select(lane_lt(rho, lo), lane_splat_as(rho, lo), rho);
   rho = lane_select(lane_gt(rho, hi), lane_splat_as(rho, hi), rho);
   lane_store_if(lanes, p->rho + i0, rho);

@@ -24,23 +24,26 @@
 #undef ADV_SFX
 ADVANCE_BLOCKS(portable)
 
-static void symplectic_euler_advance(struct sph_sim *s, size_t begin, size_t end) {
-  struct sph_particles *p = &s->p;
+static void symplectic_euler_advance(const struct sph_advance_in *in_, size_t begin,
+                                     size_t end) {
+  const struct sph_advance_in in = *in_;
+  struct sph_particles *p = in.p;
   long contacts = 0;
   switch (sph_lanes_isa()) { /* the variant is chosen here, once per call */
 #if SPH_HAVE_X86_LANES
-  case SPH_LANES_AVX512: contacts = advance_blocks_avx512(s, begin, end); break;
-  case SPH_LANES_AVX2: contacts = advance_blocks_avx2(s, begin, end); break;
+  case SPH_LANES_AVX512: contacts = advance_blocks_avx512(&in, begin, end); break;
+  case SPH_LANES_AVX2: contacts = advance_blocks_avx2(&in, begin, end); break;
 #endif
-  case SPH_LANES_PORTABLE: contacts = advance_blocks_portable(s, begin, end); break;
+  case SPH_LANES_PORTABLE: contacts = advance_blocks_portable(&in, begin, end); break;
   default: {
 SPH_PARALLEL_FOR("omp parallel for schedule(static) reduction(+ : contacts)",
     for (size_t i = begin; i < end; i++)
-      if (p->kind[i] == sph_kind_soil) contacts += advance_one(s, i, 1, &s->mat[p->material[i]]););
+      if (p->kind[i] == sph_kind_soil)
+        contacts += advance_one(&in, i, 1, &in.mat[p->material[i]]););
   }
   }
 #pragma omp atomic
-  s->wall_contacts += contacts;
+  *in.wall_contacts += contacts;
 }
 
 const struct sph_integrator sph_integrator_symplectic_euler = {

@@ -28,13 +28,12 @@
 #undef XSFX
 #undef XSCALAR_SFX
 
-void walls_extrapolate(struct sph_sim *s, size_t begin, size_t end) {
+void walls_extrapolate(const struct walls_extrapolate_in *in, size_t begin, size_t end) {
   const struct extrapolate_ctx c = {
-      .s = s, .p = &s->p, .g = &s->grid, .k = &s->kern,
-      .nl = s->nlist.valid ? &s->nlist : NULL,
-      .supp2 = s->kern.support * s->kern.support,
-      .t = s->stage == sph_stage_push ? s->time : 0.0,
-      .isotropic = s->cfg.wall_stress == sph_wall_stress_isotropic};
+      .p = in->p, .g = in->grid, .k = in->kern, .nl = in->nlist, .walls = in->walls.w,
+      .supp2 = in->kern->support * in->kern->support, .t = in->t,
+      .gx = in->g[0], .gy = in->g[1], .dt = in->dt, .spacing = in->spacing,
+      .wall_rho = in->wall_rho, .push = in->push, .isotropic = in->isotropic};
   const enum sph_lanes_isa isa = sph_lanes_isa();
   if (c.nl && isa != SPH_LANES_SCALAR) {
     int done = 0;

@@ -12,15 +12,16 @@
 #include "sandsph/walls/conditions.h"
 #include "sandsph/walls/walls.h"
 
-/* The constants of one call. */
+/* The constants of one call (of its struct walls_extrapolate_in). */
 struct extrapolate_ctx {
-  struct sph_sim *s;
   struct sph_particles *p;
   const struct sph_grid *g;
   const struct sph_nlist *nl; /* NULL: the cell walk */
   const struct sph_kernel *k;
-  double supp2, t;
-  int isotropic;
+  const struct sph_wall *walls;
+  double supp2, t;            /* t: the walls' push time */
+  double gx, gy, dt, spacing, wall_rho;
+  int push, isotropic;
 };
 
 /* The Shepard sums of a wall particle over its soil neighbours. */
@@ -48,32 +49,30 @@ static inline const struct sph_wall *wall_turned(const struct sph_wall *w, doubl
  * soil near, and the call would cost more than their values). */
 static inline __attribute__((always_inline)) void
 extrapolate_finish(const struct extrapolate_ctx *c, size_t i, const struct extrapolate_sums *sums) {
-  struct sph_sim *s = c->s;
   struct sph_particles *p = c->p;
   const struct extrapolate_sums a = *sums;
   const double sw = a.sw, sxx = a.sxx, syy = a.syy, szz = a.szz, sxy = a.sxy;
   const double rho = a.rho, rx = a.rx, ry = a.ry, vx = a.vx, vy = a.vy;
   if (sw <= 0.0) {
     for (int q = 0; q < S_N; q++) p->sig[q][i] = 0.0;
-    p->rho[i] = s->wall_rho;
+    p->rho[i] = c->wall_rho;
     p->vw[0][i] = p->v[0][i];
     p->vw[1][i] = p->v[1][i];
     return;
   }
-  const struct sph_wall *w = &s->walls[p->wall[i]];
+  const struct sph_wall *w = &c->walls[p->wall[i]];
   double dd[2], vv[2], acc[2];
-  walls_motion(w, s->stage == sph_stage_push ? c->t : 0.0, dd, vv, acc);
+  walls_motion(w, c->t, dd, vv, acc);
   struct sph_wall turned; /* a rotating wall: its normal turned, the point's acceleration */
-  if (w->omega != 0.0) w = wall_turned(w, s->stage == sph_stage_push ? c->t : 0.0,
-                                       p->x[0][i], p->x[1][i], &turned, acc);
-  const double gax = s->g[0] - acc[0], gay = s->g[1] - acc[1];
+  if (w->omega != 0.0) w = wall_turned(w, c->t, p->x[0][i], p->x[1][i], &turned, acc);
+  const double gax = c->gx - acc[0], gay = c->gy - acc[1];
   const double inv = 1.0 / sw;
   /* equilibrium d sigma_ij/dx_j = -rho (g - a_w)_i carried across the wall */
   double tx = gax * rx * inv, ty = gay * ry * inv;
   const struct wall_condition_in in = {
       .v = {p->v[0][i], p->v[1][i]}, .vs = {vx * inv, vy * inv},
       .soil = {sxx * inv, syy * inv, szz * inv, sxy * inv}, .rho = rho * inv,
-      .dt = s->dt, .spacing = s->spacing, .push = s->stage == sph_stage_push};
+      .dt = c->dt, .spacing = c->spacing, .push = c->push};
   const double *soil = in.soil;
   double sig[4], vw[2];
   if (c->isotropic) {

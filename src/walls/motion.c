@@ -51,16 +51,17 @@ void walls_pose(const struct sph_wall *w, double t, struct sph_wall_pose *o) {
   o->sn = sin(o->theta);
 }
 
-void walls_update(struct sph_sim *s, double t, double *shortening) {
+void walls_update(struct sph_wall_set ws, double t, double *shortening) {
   double d[2], v[2], acc[2];
   double sh = 0.0;
-  for (int w = 0; w < s->nwalls; w++) {
-    walls_motion(&s->walls[w], s->stage == sph_stage_push ? t : 0.0, d, v, acc);
-    s->walls[w].disp[0] = d[0];
-    s->walls[w].disp[1] = d[1];
-    s->walls[w].vnow[0] = v[0];
-    s->walls[w].vnow[1] = v[1];
-    if (s->walls[w].mobile) {
+  for (int w = 0; w < ws.n; w++) {
+    struct sph_wall *rw = &ws.w[w];
+    walls_motion(rw, t, d, v, acc);
+    rw->disp[0] = d[0];
+    rw->disp[1] = d[1];
+    rw->vnow[0] = v[0];
+    rw->vnow[1] = v[1];
+    if (rw->mobile) {
       double m = sqrt(d[0] * d[0] + d[1] * d[1]);
       if (m > sh) sh = m;
     }
@@ -68,22 +69,13 @@ void walls_update(struct sph_sim *s, double t, double *shortening) {
   if (shortening) *shortening = sh;
 }
 
-void walls_motion_all(const struct sph_sim *s, double t, struct sph_wall_pose pose[]) {
-  for (int w = 0; w < s->nwalls; w++)
-    walls_pose(&s->walls[w], s->stage == sph_stage_push ? t : 0.0, &pose[w]);
+void walls_motion_all(struct sph_wall_set ws, double t, struct sph_wall_pose pose[]) {
+  for (int w = 0; w < ws.n; w++) walls_pose(&ws.w[w], t, &pose[w]);
 }
 
-void walls_move(struct sph_sim *s, double t, size_t b, size_t e) {
-  struct sph_particles *p = &s->p;
+void walls_move(struct sph_wall_set ws, struct sph_particles *p, double t, size_t b, size_t e) {
   struct sph_wall_pose pose[SPH_MAX_WALLS];
-  walls_motion_all(s, t, pose);
+  walls_motion_all(ws, t, pose);
   for (size_t i = b; i < e; i++)
     if (p->kind[i] == sph_kind_wall) walls_move_one(p, i, pose);
-}
-
-/* Moves the owned wall particles to push time t (stage push only) and
- * returns the largest displacement of a mobile wall (the shortening). */
-void walls_set_motion(struct sph_sim *s, double t, double *shortening) {
-  walls_update(s, t, shortening);
-  walls_move(s, t, sim_owned_begin(s), sim_owned_end(s));
 }

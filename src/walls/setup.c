@@ -25,12 +25,12 @@ static double coulomb_slip_velocity(const struct sph_config *c) {
  * soil face only, and without the projection soil that gets between the
  * film and the base is squeezed there until it blows up (the double-length
  * S-point at 1.25 mm, particle 2031 at 25.8 cm, docs/results.md). */
-static int box_backed(const struct sph_sim *s, int w) {
-  const struct sph_wall *a = &s->walls[w];
-  const double tol = 0.1 * s->cfg.spacing;
-  for (int o = 0; o < s->nwalls; o++) {
-    const struct sph_wall *b = &s->walls[o];
-    if (o == w || !b->is_box || s->cfg.walls[o].shape != sph_shape_box) continue;
+static int box_backed(const struct sph_config *c, const struct sph_wall walls[], int w) {
+  const struct sph_wall *a = &walls[w];
+  const double tol = 0.1 * c->spacing;
+  for (int o = 0; o < c->nwalls; o++) {
+    const struct sph_wall *b = &walls[o];
+    if (o == w || !b->is_box || c->walls[o].shape != sph_shape_box) continue;
     if (a->normal[1] != 0.0 && a->normal[1] == b->normal[1]) { /* both face up or down */
       const double back = a->normal[1] > 0 ? a->box[2] : a->box[3];
       const double face = b->normal[1] > 0 ? b->box[3] : b->box[2];
@@ -47,12 +47,10 @@ static int box_backed(const struct sph_sim *s, int w) {
   return 0;
 }
 
-void walls_init(struct sph_sim *s) {
-  const struct sph_config *c = &s->cfg;
-  s->nwalls = c->nwalls;
+int walls_init(const struct sph_config *c, struct sph_wall walls[SPH_MAX_WALLS]) {
   for (int w = 0; w < c->nwalls; w++) {
     const struct sph_wall_config *wc = &c->walls[w];
-    struct sph_wall *rw = &s->walls[w];
+    struct sph_wall *rw = &walls[w];
     memset(rw, 0, sizeof *rw);
     rw->velocity[0] = wc->velocity[0];
     rw->velocity[1] = wc->velocity[1];
@@ -74,10 +72,11 @@ void walls_init(struct sph_sim *s) {
   /* the impenetrable box (time/) is an axis-aligned box moved by disp: a
    * rotating box is held by the repulsion only, and backs no other */
   for (int w = 0; w < c->nwalls; w++)
-    if (s->walls[w].omega != 0.0) s->walls[w].is_box = 0;
+    if (walls[w].omega != 0.0) walls[w].is_box = 0;
   for (int w = 0; w < c->nwalls; w++)
-    if (c->walls[w].shape == sph_shape_box && !s->walls[w].is_box && s->walls[w].omega == 0.0 &&
-        box_backed(s, w))
-      s->walls[w].is_box = 2; /* impenetrable: thin, on another box */
+    if (c->walls[w].shape == sph_shape_box && !walls[w].is_box && walls[w].omega == 0.0 &&
+        box_backed(c, walls, w))
+      walls[w].is_box = 2; /* impenetrable: thin, on another box */
+  return c->nwalls;
 }
 

@@ -4,6 +4,9 @@ A run keeps two push-stage checkpoints (steps 1300 and 1400). In a copy,
 the newest (1400) is damaged one way; `--restart DIR` must say that it
 skips ckpt_0000001400.h5 and why (one line, no HDF5 error stack), restart
 from ckpt_0000001300.h5 and end bit-identical to the uninterrupted run.
+The two lines follow the one error policy (core/error.h): the reason an
+error line "sandsph: error: --restart: ..." naming the file, the skip a
+warning "sandsph: warning: --restart: skipping ..." (the run goes on).
 
 Damage: one bit flipped in the value of a soil particle (a low mantissa
 bit and an exponent bit) in x[0], v[0], sig[1], rho, eps_p; one bit in
@@ -108,16 +111,18 @@ for what, damage, reason in CASES:
     r = rellib.sandsph(exe, ["run", rellib.QUICK, "--restart", d] + ARGS, timeout=60)
     text = r.text
     # the skip, on stderr (stdout and stderr are read apart, so no order)
-    said = [l for l in (r.stderr or "").splitlines() if NEW in l and "skipping" in l]
+    lines = (r.stderr or "").splitlines()
+    said = [l for l in lines if NEW in l and l.startswith("sandsph: warning: --restart: skipping")]
     used_old = "restarted from" in text and OLD in [w.strip(":,") .split("/")[-1] for w in
                                                    text[text.find("restarted from"):].split()[:3]]
     diff = rellib.compare_runs(ref, d) if r.returncode == 0 else ["exit %d" % r.returncode]
     stack = sum(1 for l in text.splitlines() if "HDF5-DIAG" in l or l.lstrip().startswith("#0"))
-    why = reason is None or reason in (r.stderr or "")
+    why = any(l.startswith("sandsph: error: --restart") and NEW in l
+              and (reason is None or reason in l) for l in lines)
     ok = r.returncode == 0 and bool(said) and why and used_old and not diff and stack == 0
     rep.check(ok, "%s in %s: %s%s; %s; %s; HDF5 stack lines %d" % (
         what, NEW, "the skip is reported: " + said[0][:140] if said else "NOT reported",
-        "" if why else " WITHOUT the reason '%s'" % reason,
+        "" if why else " WITHOUT the reason line 'sandsph: error: --restart...%s'" % (reason or ""),
         "restarted from %s" % OLD if used_old else "did NOT fall back to %s" % OLD,
         "identical to the uninterrupted run" if not diff else "result: " + "; ".join(diff[:2])[:200],
         stack))

@@ -98,8 +98,15 @@ before = digest(d)
 r = run(["--restart", d] + rellib.sets("material.quartz_sand.friction=30"))
 after = digest(d)
 changed = sorted(k for k in set(before) | set(after) if before.get(k) != after.get(k))
-rep.check(r.returncode == 2 and "differs from the checkpoint" in r.stderr,
-          "8: a restart with a changed friction angle is refused (exit %d)" % r.returncode)
+# the refusal is one error (core/error.h's prefix) listing the key, no blank line
+err = r.stderr.splitlines()
+at = [k for k, l in enumerate(err) if l.startswith("sandsph: error: --restart: the config differs "
+                                                   "from the checkpoint's in 1 key(s)")]
+key = err[at[0] + 1] if at and at[0] + 1 < len(err) else ""
+listed = "friction" in key and "now '30'" in key
+rep.check(r.returncode == 2 and listed and "" not in err,
+          "8: a restart with a changed friction angle is refused (exit %d) with the key listed: %r"
+          % (r.returncode, err[at[0]:at[0] + 3] if at else r.stderr[-300:]))
 rep.check(not changed, "8: ... and the run directory is untouched (changed: %s)" % (changed or "none"))
 
 # 10: restart into a new output directory

@@ -1,4 +1,4 @@
-/* Unit test of the constitutive interface (src/constitutive/model.h): the
+/* Unit test of the constitutive interface (include/sandsph/constitutive/model.h): the
  * registry, and the linear elastic model against Hooke's law in Lame form
  * on hand-computed strain paths; the Drucker-Prager entry against
  * dp_update directly (the interface must not change a bit). */

@@ -1,4 +1,4 @@
-/* Unit test of the Dahlen (1984) exact critical taper (src/critical_taper.c):
+/* Unit test of the Dahlen (1984) exact critical taper (src/analytic/critical_taper.c):
  * published values, the Dahlen equation itself (with an independent
  * bracketing solve on alpha), monotonicity in beta, rejection of phi_b > phi. */
 #include <math.h>
@@ -97,7 +97,7 @@ int main(void) {
   const double phibs[3] = {25.3, 19.0, 14.0};
   const double pub[3][2] = {{9.77, 30.05}, {6.52, 31.99}, {4.55, 30.13}};
 
-  printf("published values, phi = 32, beta = 0 (physics.md)\n");
+  printf("published values, phi = 32, beta = 0 (docs/results.md)\n");
   for (int i = 0; i < 3; i++) {
     double amin = NAN, amax = NAN;
     const int rc = critical_taper(phi, phibs[i], 0.0, &amin, &amax);

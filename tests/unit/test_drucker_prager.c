@@ -161,7 +161,7 @@ static void test_params(void) {
   const double K = E / (3.0 * (1.0 - 2.0 * NU)), G = E / (2.0 * (1.0 + NU));
   CHECK_LE("K = E/(3(1-2nu)) rel. error", fabs(p.K - K) / K, 1e-15);
   CHECK_LE("G = E/(2(1+nu)) rel. error", fabs(p.G - G) / G, 1e-15);
-  CHECK_LE("plane strain alpha_phi(30 deg) - 0.679 (physics.md)",
+  CHECK_LE("plane strain alpha_phi(30 deg) - 0.679 (docs/theory.md)",
            fabs(p.alpha_phi - 0.679), 5e-4);
   dp_params_from_mohr_coulomb(&p, E, NU, 32.0, 0.0, 10.0, sph_dp_plane_strain);
   CHECK_LE("Table 1, phi 32, c 10: |alpha_phi - 0.717| (theory.md)",

@@ -74,9 +74,10 @@ static int compare(enum sph_lanes_isa v) {
   setup(&a);
   setup(&b);
   sph_lanes_force(v);
-  sph_integrator_symplectic_euler.advance(&a, 0, N);
+  const struct sph_advance_in ia = integrator_input(&a), ib = integrator_input(&b);
+  sph_integrator_symplectic_euler.advance(&ia, 0, N);
   sph_lanes_force(SPH_LANES_SCALAR);
-  sph_integrator_symplectic_euler.advance(&b, 0, N);
+  sph_integrator_symplectic_euler.advance(&ib, 0, N);
   sph_lanes_force(SPH_LANES_NISA);
   int bad = 0, apex = 0, clamped = 0;
   double **fa[SPH_MAX_FIELDS], **fb[SPH_MAX_FIELDS];

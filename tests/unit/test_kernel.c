@@ -1,4 +1,4 @@
-/* Unit test of the smoothing kernels (include/sandsph/kernel.h):
+/* Unit test of the smoothing kernels (include/sandsph/kernel/kernel.h):
  * partition of unity, zero gradient sum, linear reproduction of the
  * gradient on a square lattice and a jittered one (2D, h = 1.3 dx),
  * normalisation by quadrature, kernel_f against a finite difference, and

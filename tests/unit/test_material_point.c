@@ -176,7 +176,8 @@ static void test_rates_2d(void) {
       patch(&s, kernels[t], art);
       struct sph_particles *p = &s.p;
       sph_lanes_force(SPH_LANES_SCALAR);
-      walls_extrapolate(&s, 0, p->n);
+      const struct walls_extrapolate_in wx = walls_extrapolate_input(&s);
+      walls_extrapolate(&wx, 0, p->n);
       artificial_stress_compute(&s, 0, p->n);
       sph_rates_prepare(&s, 0, p->n);
       sph_rates_compute(&s, 0, p->n);
@@ -249,7 +250,8 @@ static void test_integrator_2d(void) {
     sig0[k][S_YZ] = sig0[k][S_XZ] = 0.0;
   }
   sph_lanes_force(SPH_LANES_SCALAR);
-  sph_integrator_symplectic_euler.advance(&s, 0, N);
+  const struct sph_advance_in adv = integrator_input(&s);
+  sph_integrator_symplectic_euler.advance(&adv, 0, N);
   sph_lanes_force(SPH_LANES_NISA);
   int differ = 0, plastic = 0;
   for (int k = 0; k < N; k++) {

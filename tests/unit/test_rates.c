@@ -11,7 +11,10 @@
  * that is built but that this CPU lacks is reported as not run (the
  * portable one has still compared the lane source at W = 8). The
  * soil-soil contact penalty (soil pairs closer than 0.3 spacing) is on,
- * and its term is checked against its formula. */
+ * and its term is checked against its formula. All of it for today's
+ * scheme and for the corrected ones ([sph] momentum_correction =
+ * bonet_lok and consistent, each with hourglass control on, the
+ * particles' last-step gradients l set: the instances with X = 1). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -27,8 +30,13 @@ static double uni(void) { /* [-1, 1) */
   return (double)(lcg >> 11) * (2.0 / 9007199254740992.0) - 1.0;
 }
 
+static int scheme_mc;        /* [sph] momentum_correction of the scheme under test */
+static double scheme_hg;     /* [sph] hourglass */
+
 static void setup(struct sph_sim *s, int kernel) {
   memset(s, 0, sizeof *s);
+  s->cfg.momentum_correction = scheme_mc;
+  s->cfg.hourglass = scheme_hg;
   const double dx = 0.00125, L = 0.06, H = 0.03;
   s->spacing = dx;
   kernel_init(&s->kern, kernel, 2, 1.3 * dx);
@@ -78,6 +86,8 @@ static void setup(struct sph_sim *s, int kernel) {
       p->cell[i] = (int32_t)grid_local_cell(&s->grid, grid_column_of(&s->grid, p->xr[0][i]),
                                             grid_row_of(&s->grid, p->xr[1][i]));
     }
+  for (size_t i = 0; i < p->n; i++) /* the last step's gradients (hourglass control) */
+    for (int q = 0; q < 4; q++) p->l[q][i] = p->kind[i] == sph_kind_soil ? sin(0.7 * i + q) : 0.0;
   grid_sort_particles(&s->grid, p);
   p->n_owned = p->n;
   sph_rates_reserve(s);
@@ -92,7 +102,8 @@ static void run(struct sph_sim *s, int lists, enum sph_lanes_isa isa, double *ou
                 (s->kern.support + s->skin) * (1 + 1e-6), s->kern.support);
   s->nlist.valid = lists;
   const size_t b = sim_owned_begin(s), e = sim_owned_end(s);
-  walls_extrapolate(s, b, e);
+  const struct walls_extrapolate_in wx = walls_extrapolate_input(s);
+  walls_extrapolate(&wx, b, e);
   sph_rates_prepare(s, 0, p->n);
   sph_rates_compute(s, b, e);
   size_t k = 0;
@@ -109,12 +120,31 @@ int main(void) {
   int failures = 0;
   static double ref[20000 * 14], got[20000 * 14];
   const int kernels[2] = {sph_kernel_wendland_c2, sph_kernel_cubic_spline};
+  const int schemes[3] = {sph_mc_none, sph_mc_bonet_lok, sph_mc_consistent};
+  for (int sc = 0; sc < 3; sc++) {
+  scheme_mc = schemes[sc];
+  scheme_hg = sc ? 0.5 : 0.0;
+  const char *scheme_names[3] = {"today's scheme", "bonet_lok + hourglass",
+                                 "consistent + hourglass"};
+  printf(" %s:\n", scheme_names[sc]);
   const char *names[2] = {"Wendland C2", "cubic spline"};
   for (int t = 0; t < 2; t++) {
     struct sph_sim s;
     setup(&s, kernels[t]);
     const size_t nv = s.p.n * 14;
     run(&s, 0, SPH_LANES_SCALAR, ref); /* the cell walk, scalar */
+    static double today[2][20000 * 14]; /* today's scheme's accelerations differ */
+    if (sc == 0) memcpy(today[t], ref, nv * sizeof(double));
+    size_t moved = 0;
+    for (size_t i = 0; sc > 0 && i < s.p.n; i++)
+      moved += s.p.kind[i] == sph_kind_soil && (ref[14 * i + 5] != today[t][14 * i + 5] ||
+                                                ref[14 * i + 6] != today[t][14 * i + 6]);
+    if (sc > 0) {
+      const int mok = moved > 0;
+      printf("  [%s] %s: the scheme changes a of %zu soil particles\n", mok ? "ok" : "FAIL",
+             names[t], moved);
+      failures += !mok;
+    }
     long near = 0; /* soil-wall pairs within the repulsion distance 0.75 dx */
     for (size_t i = 0; i < s.p.n; i++)
       for (size_t j = 0; j < s.p.n; j++)
@@ -208,6 +238,7 @@ int main(void) {
     sph_rates_free(&s);
     grid_free(&s.grid);
     particles_free(&s.p);
+  }
   }
   if (failures) {
     printf("test_rates: %d check(s) FAILED\n", failures);

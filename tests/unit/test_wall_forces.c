@@ -76,7 +76,8 @@ static void check_scene(const char *path, int art) {
   /* the state wall_forces_compute prepared (it puts the walls' values back) */
   const size_t b = sim_owned_begin(s), e = sim_owned_end(s);
   halo_exchange(s, halo_state);
-  walls_extrapolate(s, b, e);
+  const struct walls_extrapolate_in wx = walls_extrapolate_input(s);
+  walls_extrapolate(&wx, b, e);
   halo_exchange(s, halo_walls);
   artificial_stress_compute(s, 0, p->n);
   sph_rates_prepare(s, 0, p->n);

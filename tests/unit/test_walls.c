@@ -98,7 +98,7 @@ int main(void) {
     printf("FAIL: the test scene does not load\n");
     return 1;
   }
-  walls_init(&s);
+  s.nwalls = walls_init(&s.cfg, s.walls);
   int base = -1, film = -1, over = -1, plate = -1;
   for (int w = 0; w < s.nwalls; w++) {
     const char *n = s.cfg.walls[w].name;

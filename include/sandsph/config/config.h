@@ -40,6 +40,12 @@ enum sph_shape {
 enum sph_slip { sph_slip_noslip = 0, sph_slip_freeslip = 1, sph_slip_coulomb = 2 };
 enum sph_wall_stress { sph_wall_stress_diagonal = 0, sph_wall_stress_isotropic = 1 };
 enum sph_engine { sph_engine_tasks = 0, sph_engine_owned = 1 };
+/* [sph] momentum_correction (sph/rates_lanes.h, docs/theory.md) */
+enum sph_momentum_correction {
+  sph_mc_none = 0,         /* Bui's form, the kernel gradient uncorrected */
+  sph_mc_bonet_lok = 1,    /* (S_a L_a + S_b L_b) gradW: conserves momentum */
+  sph_mc_consistent = 2    /* (sig_b - sig_a) L_a gradW / rho_a: exact for linear stress */
+};
 enum sph_wall_side { sph_wall_side_left = 0, sph_wall_side_right = 1 };
 enum sph_qs_check { sph_qs_off = 0, sph_qs_warn = 1, sph_qs_stop = 2 };
 enum sph_qs_mode { sph_qs_given = 0, sph_qs_auto = 1 };
@@ -159,6 +165,8 @@ struct sph_config {
 
   /* [sph] */
   int bonet_lok;               /* gradient correction in continuity/velocity gradient */
+  int momentum_correction;     /* enum sph_momentum_correction */
+  double hourglass;            /* hourglass-control coefficient (0 = off), sph/rates_lanes.h */
   double soil_repulsion;       /* soil-soil penalty below 0.3 spacing (0 = off), sph/rates.c */
   double av_alpha, av_beta;    /* Monaghan artificial viscosity */
   int artificial_stress;
@@ -179,7 +187,7 @@ struct sph_config {
 
   /* [walls] */
   int wall_stress;             /* enum sph_wall_stress */
-  double wall_repulsion;       /* penalty strength (0 = off), see walls.c */
+  double wall_repulsion;       /* penalty strength (0 = off), see sph/rates.c */
 
   /* [parallel] */
   double balance_trigger;      /* re-split when max/mean cost - 1 exceeds it */
@@ -304,8 +312,9 @@ void config_constitutive_input(const struct sph_material_config *mc,
 /* Material helpers: index into cfg->materials, -1 if there is none. */
 int config_find_material(const struct sph_config *cfg, const char *name);
 
-/* ---- The schema (src/config/schema.c), read by config.c and by tools that
- * describe the input. Every key of every section is one config_key. ---- */
+/* ---- The schema (src/config/schema.c), read by the loader and the checks
+ * of src/config/ and by tools that describe the input. Every key of every
+ * section is one config_key. ---- */
 
 /* enum config_type, enum config_bound, struct config_key: core/keys.h */
 

@@ -1,4 +1,10 @@
-/* Loud, early failure: every message names rank, file, function and line. */
+/* The one error policy. Every error message is "sandsph: error: ..." on
+ * stderr: sph_error for a fatal error one rank finds (aborts every rank),
+ * sph_fail_all for one every rank knows of (a collective stop), and
+ * sph_report_error for the reason of a failure the caller returns (a
+ * refused restart, a failed write); warnings are sph_warning. Input errors
+ * of a config are "file:line: message" (config/messages.c). Exit codes are
+ * chosen here and in app/main.c only. */
 #ifndef SANDSPH_ERROR_H
 #define SANDSPH_ERROR_H
 

@@ -1,6 +1,7 @@
 /* Neighbour lists: the one neighbour walk (grid.h) done once per rebuild
  * and kept. For every owned particle, the particles of its 3 x 3 cells
- * that lie within `radius` of it at the reference positions xr, in the
+ * (3-D: 3 x 3 x 3, grid_init3) that lie within `radius` of it at the
+ * reference positions xr (x and y; 3-D: and z), in the
  * walk's (cell, gid) order (soil: every particle but itself; wall: soil
  * only). With radius = support + skin, a pair closer than the support now
  * is in the list as long as no particle has moved skin/2 from xr, so a
@@ -24,7 +25,8 @@ struct sph_particles;
 
 #define NLIST_LANES 8
 
-/* Lists for vector loops: the particles of each cell column in groups of
+/* Lists for vector loops: the particles of each cell column (the owned
+ * columns in local order, grid.h; 3-D: layer by layer) in groups of
  * NLIST_LANES (soil in index order, walls by decreasing list length), a
  * group's lists interleaved row by row
  * (j[NLIST_LANES * row + lane]), padded with the index n (the pair data's

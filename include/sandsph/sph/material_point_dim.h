@@ -11,8 +11,9 @@
  *
  * Used by the 2-D solver (the D = 2 instance; a change here changes both
  * dimensions): sph/rates_lanes.h (mp_grad_pair, mp_vdotx,
- * mp_pair_stress, mp_viscosity, mp_artificial_pair, mp_momentum_pair, at
- * W = 1 and on lane8), sph/rates_internal.h (mp_bonet_lok, mp_trace),
+ * mp_pair_stress, mp_viscosity, mp_artificial_pair, mp_momentum_pair and,
+ * in the corrected scheme, mp_sym_apply and mp_hourglass, at W = 1 and on
+ * lane8), sph/rates_internal.h (mp_bonet_lok, mp_trace),
  * sph/artificial_stress.c (mp_artificial_stress), time/advance_lanes.h
  * (mp_strain_spin, mp_jaumann, at W = 1 and on lane8); bit-identical to
  * the 2-D code they replaced (compare_builds). Checked by
@@ -260,6 +261,37 @@ MPFN(mp_artificial_pair)(MP_L T[6], const MP_L Ri[6], const MP_L Rj[6], const MP
     const int c = MP_COMP[q];
     T[c] = T[c] + (Ri[c] + Rj[c]) * fa;
   }
+}
+
+/* g = A gradW for a symmetric A (sig order, the components a
+ * D-dimensional sum uses): the corrected kernel gradient of the momentum
+ * equation, A a Bonet-Lok matrix L = M^-1 (docs/theory.md). */
+static inline __attribute__((always_inline)) void
+MPFN(mp_sym_apply)(MP_L g[MP_D], const MP_L A[6], const MP_L gw[MP_D]) {
+  for (int i = 0; i < MP_D; i++) {
+    MP_L t = A[mp_idx[i][0]] * gw[0];
+    for (int j = 1; j < MP_D; j++) t = t + A[mp_idx[i][j]] * gw[j];
+    g[i] = t;
+  }
+}
+
+/* Hourglass control: T -= Pi_hg I in the lanes m, Pi_hg = -hg c_ab mu /
+ * rho_ab, mu = h (v_ab . x_ab - x_ab . D x_ab) / (r^2 + eta^2): Monaghan's
+ * linear term on the part of the pair's relative velocity that the mean
+ * strain rate D (sig order, symmetric) of the two particles does not
+ * predict, on both signs (docs/theory.md; after Ganzenmueller 2015). Zero
+ * for a linear velocity field whose gradient D holds; symmetric in a, b. */
+static inline __attribute__((always_inline)) void
+MPFN(mp_hourglass)(MP_L T[6], const struct mp_av *c, const double hg, const MP_M m,
+                   const MP_L vdotx, const MP_L dx[MP_D], const MP_L D[6], const MP_L r2,
+                   const MP_L ci, const MP_L cj, const MP_L rhoi, const MP_L rhoj) {
+  MP_L Dx[MP_D];
+  MPFN(mp_sym_apply)(Dx, D, dx);
+  MP_L q = dx[0] * Dx[0];
+  for (int k = 1; k < MP_D; k++) q = q + dx[k] * Dx[k];
+  const MP_L mu = c->h * (vdotx - q) / (r2 + c->eta2);
+  const MP_L Pi = (-hg * 0.5) * (ci + cj) * mu / (0.5 * (rhoi + rhoj));
+  for (int k = 0; k < MP_D; k++) T[mp_idx[k][k]] = lane_sub_if(m, T[mp_idx[k][k]], Pi);
 }
 
 /* The momentum term of neighbour b in the lanes m: a += m_b T . gradW. */

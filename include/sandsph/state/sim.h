@@ -29,12 +29,19 @@ struct sph_wall {
   double friction_mu, friction_cohesion;  /* slip = coulomb: tan(phi_b), c_b */
   double friction_vslip; /* slip = coulomb: faster is sliding (walls/setup.c) */
   int mobile;
-  double disp[2], vnow[2]; /* current displacement and velocity (walls_set_motion) */
+  double disp[2], vnow[2]; /* current displacement and velocity (walls_update) */
   int is_box;           /* impenetrable (time/): 1 at least 3 layers thick, 2 thin on another box */
   double box[4];        /* xmin xmax ymin ymax at rest */
   double omega;         /* rad/s target angular velocity about pivot (ramped as velocity) */
   double pivot[2];      /* rotation centre at rest; moves with disp; torques about it */
   double t_stop;        /* push time after which the wall rests (INFINITY: never) */
+};
+
+/* The walls as walls/ and the integrator's box contact take them: n
+ * walls at w (sim_walls gives the run's). */
+struct sph_wall_set {
+  int n;
+  struct sph_wall *w;
 };
 
 /* Per-material constants used in the loops. */
@@ -290,6 +297,15 @@ static inline size_t sim_owned_begin(const struct sph_sim *s) {
 }
 static inline size_t sim_owned_end(const struct sph_sim *s) {
   return s->grid.cell_start[s->grid.ncells_owned];
+}
+
+/* The run's walls, and the push time they are at when the run is at t:
+ * 0 before the push (the walls rest in the geostatic stage). */
+static inline struct sph_wall_set sim_walls(struct sph_sim *s) {
+  return (struct sph_wall_set){s->nwalls, s->walls};
+}
+static inline double sim_wall_time(const struct sph_sim *s, double t) {
+  return s->stage == sph_stage_push ? t : 0.0;
 }
 
 /* Gravity at push time t: [gravity] tilt, turned by tilt_rate. */

@@ -147,7 +147,7 @@ void implicit_assemble(struct sph_sim *s, struct implicit_system *sys) {
     const struct sph_material *mat = &s->mat[p->material[i]];
     const double Gm = mat->G, lam = mat->K - 2.0 * mat->G / 3.0, M = lam + 2.0 * Gm;
     const double rhoi = p->rho[i], ir2 = 1.0 / (rhoi * rhoi);
-    /* Bonet-Lok matrix M = sum_b V_b x_ba (x) gradW, as in sph_rates.c */
+    /* Bonet-Lok matrix M = sum_b V_b x_ba (x) gradW, as in sph/rates.c */
     double m00 = 0, m01 = 0, m10 = 0, m11 = 0;
     for (int q = 0; q < n; q++) {
       size_t j = nb[q];

@@ -11,10 +11,10 @@
  *      velocity rule of walls/condition_*.c at rest: no-slip -u~, free slip mirrors
  *      the normal part of u~, u~ the Shepard average of the soil)
  *   Gall: all u -> soil sigma (the Bonet-Lok corrected gradient of
- *      sph_rates.c, symmetrised, times the plane-strain C)
+ *      sph/rates.c, symmetrised, times the plane-strain C)
  *   X: soil sigma -> sigma of all particles (identity on soil, the linear
  *      part of the Adami-Shepard extrapolation on walls, walls/extrapolate.c)
- *   D: sigma -> -acceleration (Bui's momentum sum of sph_rates.c)
+ *   D: sigma -> -acceleration (Bui's momentum sum of sph/rates.c)
  * A = D X Gall E. Each solve A du = a takes the residual acceleration a of
  * the *explicit* scheme (sph_rates_compute on the current state), so the
  * iterations converge to the discrete equilibrium of the explicit scheme

@@ -7,7 +7,7 @@
 #   RANKS=1 EXE=build/src/sandsph benchmarks/accuracy/study.sh SECTION...
 # Sections: taper_dx taper_dx_fine taper_dx_finest shortening_dx shortening_dx_fine
 # shortening_dx_finest taper_changes taper_V10
-# taper_weak_dx_fine taper_coulomb
+# taper_weak_dx_fine taper_coulomb shortening_coulomb
 # taper_long spoint_long_dx taper_series_fine taper_weak_fine taper_changes2
 # taper_nominal taper_av2_cfl qs_auto qs_scatter spoint_dx spoint_weak_freeslip spoint_long_dx_fine
 # (see below). Wall times
@@ -46,6 +46,10 @@ for what in "${@:-taper_dx}"; do
       run "shortening_dx$dx" config/shortening_quick.ini --set particles.spacing=$dx \
           --set output.snapshot_shortening=0.005
     done ;;
+  shortening_coulomb)   # issue 29 item 3: a Coulomb base of the paper's phi_b, no drag below the beads
+    run shortening_dx0.00125_coulomb config/shortening_quick.ini --set particles.spacing=0.00125 \
+        --set output.snapshot_shortening=0.005 \
+        --set wall.base.slip=coulomb --set wall.base.friction_angle=25.3 ;;
   shortening_dx_fine)   # the convergence line's other spacings (0.83 mm: ~30 min on one core)
     for dx in 0.001875 0.000833333333333; do
       run "shortening_dx${dx:0:11}" config/shortening_quick.ini --set particles.spacing=$dx \

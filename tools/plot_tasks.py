@@ -19,8 +19,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-PHASES = ("prepare", "halo", "rates", "update")
-COLOURS = {"prepare": "#4c72b0", "halo": "#dd8452", "rates": "#55a868", "update": "#c44e52"}
+PHASES = ("prepare", "halo", "rates", "update", "reduction")
+COLOURS = {"prepare": "#4c72b0", "halo": "#dd8452", "rates": "#55a868", "update": "#c44e52",
+           "reduction": "#8172b2"}
 
 
 def read(run_dir):

@@ -66,8 +66,12 @@ sim() {
   local name=$1 plat=$2 np=$3
   shift 3
   local t0=$SECONDS
+  # past 64 ranks without the reduction overlap: SimGrid's MPI_Iallreduce
+  # sends every rank's buffer to every rank (P^2 messages; docs/parallel.md)
+  local ov=()
+  [ "$np" -le 64 ] || ov=(--set parallel.overlap_reduction=false)
   smpirun -np "$np" -platform "$PLAT/$plat.xml" -hostfile "$PLAT/$plat.hosts" "${SMPI_CFG[@]}" \
-    "$SIM" "$@" --warmup $WARM --steps $STEPS --csv "$OUT/raw/$name.csv" \
+    "$SIM" "$@" "${ov[@]}" --warmup $WARM --steps $STEPS --csv "$OUT/raw/$name.csv" \
     >"$OUT/raw/$name.log" 2>&1 || { echo "run.sh: $name failed (raw/$name.log)" >&2; return 1; }
   echo "$name: $((SECONDS - t0)) s wall, load $(cut -d' ' -f1 /proc/loadavg)"
 }

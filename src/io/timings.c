@@ -7,7 +7,8 @@
 #include "sandsph/core/error.h"
 #include "sandsph/parallel/decomposition.h"
 
-static const char *const phase_names[SPH_PHASE_N] = {"prepare", "halo", "rates", "update"};
+static const char *const phase_names[SPH_PHASE_N] = {"prepare", "halo", "rates", "update",
+                                                           "reduction"};
 
 /* tasks.rank<R>.csv: the tasks of the traced steps ([parallel]
  * trace_steps), times in s from the first traced task of any rank. */

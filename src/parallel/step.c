@@ -446,8 +446,8 @@ static void complete_reduction(struct sph_sim *s, int time_runs) {
   tk->red_pending = 0;
   tk->spec_abort = reduction_consume(s, (const struct step_reduction *)tk->red_buf, tk->red_step);
   if (!tk->spec_abort) step_clock(s, time_runs);
-  task_stop(s, c, SPH_PHASE_HALO, -1, 1); /* traced with the halo's tasks */
-  tk->red_wait_s += MPI_Wtime() - c.t0;   /* but timed as the reduction */
+  task_stop(s, c, SPH_PHASE_REDUCTION, -1, 1);
+  tk->red_wait_s += MPI_Wtime() - c.t0; /* the step's timers: reduction, not compute */
 }
 
 /* The step's task graph. Block k's pair data (P[k]) need the state of the
@@ -696,7 +696,7 @@ double step_advance(struct sph_sim *s, int time_runs) {
     }
     double halo_busy1 = 0.0;
     for (int t = 0; t < tk->nthreads; t++) halo_busy1 += tk->busy[t][SPH_PHASE_HALO];
-    t_halo += halo_busy1 - halo_busy0 - tk->red_wait_s; /* the reduction's wait is its own */
+    t_halo += halo_busy1 - halo_busy0;
     measure_cell_cost(s, nb);
   }
   if (pending) {

@@ -12,6 +12,9 @@ blocks per rank, 5 traced steps. Per rank and traced step:
   - the halo tasks are traced (2 ranks: the state halo's completion, the
     wall halo's post and completion), the edge blocks' prepare started
     after the state halo completed, their rates after the wall halo did;
+  - the previous step's reduction ([parallel] overlap_reduction, on by
+    default with 2 ranks) completed once per step, after every block's
+    rates ended and before any update started (they need its time step);
   - timings.json: per_rank lists both ranks, each with 2 threads and the
     seconds of each phase and idle, busy + idle within the graph's time.
 Times are MPI_Wtime at a task's start and end, written to 1 ns; a
@@ -50,11 +53,13 @@ for e in events:
         (e["phase"], int(e["block"]), float(e["t0_s"]), float(e["t1_s"]), int(e["thread"])))
 rep.check(len(by) == 2 * STEPS, "%d traced (rank, step) pairs (want %d)" % (len(by), 2 * STEPS))
 
-once, order, halos, edges = [], [], [], []
+once, order, halos, edges, reds = [], [], [], [], []
 for (rank, step), ev in sorted(by.items()):
-    task = {}
+    task, red = {}, []
     for ph, k, t0, t1, _ in ev:
-        if ph != "halo":
+        if ph == "reduction":
+            red.append((t0, t1))
+        elif ph != "halo":
             task.setdefault((ph, k), []).append((t0, t1))
     once.append(all(len(task.get((ph, k), [])) == 1
                     for ph in ("prepare", "rates", "update") for k in range(NB))
@@ -76,6 +81,9 @@ for (rank, step), ev in sorted(by.items()):
         if start("update", k) < max(end("rates", j) for j in near) - SLACK:
             late.append("update(%d) before a rates of %s ended" % (k, near))
     order.append((rank, step, late))
+    reds.append(len(red) == 1 and
+                red[0][0] >= max(end("rates", k) for k in range(NB)) - SLACK and
+                min(start("update", k) for k in range(NB)) >= red[0][1] - SLACK)
     h = sorted((t0, t1) for ph, _, t0, t1, _ in ev if ph == "halo")
     halos.append(len(h))
     if len(h) >= 3:
@@ -96,6 +104,8 @@ rep.check(halos and min(halos) >= 3, "the halo tasks traced in every rank-step (
           % (min(halos) if halos else "none"))
 rep.check(edges and all(edges), "the edge blocks waited for the state halo (prepare) and the "
           "wall halo (rates)")
+rep.check(reds and all(reds), "the previous step's reduction completed once per step, after "
+          "every rates and before every update (%d of %d rank-steps)" % (sum(reds), len(reds)))
 threads = {int(e["thread"]) for e in events}
 rep.check(threads == {0, 1}, "both threads ran tasks (threads seen: %s)" % sorted(threads))
 
@@ -104,7 +114,7 @@ with open(os.path.join(out, "timings.json")) as f:
 per = tj.get("per_rank", [])
 rep.check(len(per) == 2 and all(len(r["threads"]) == 2 for r in per),
           "timings.json per_rank: 2 ranks x 2 threads")
-keys = ("prepare_s", "halo_s", "rates_s", "update_s", "idle_s")
+keys = ("prepare_s", "halo_s", "rates_s", "update_s", "reduction_s", "idle_s")
 ok = all(all(k in th and th[k] >= 0 for k in keys) for r in per for th in r["threads"])
 rep.check(ok, "every thread has the seconds of each phase and idle, none negative")
 busy = max(sum(th[k] for k in keys) for r in per for th in r["threads"]) if per else 0

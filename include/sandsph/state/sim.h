@@ -130,6 +130,7 @@ struct sph_pair_data {
 
 /* The phases of a step's task graph, as timed per thread and traced. */
 enum sph_phase { SPH_PHASE_PREPARE, SPH_PHASE_HALO, SPH_PHASE_RATES, SPH_PHASE_UPDATE,
+                 SPH_PHASE_REDUCTION, /* the previous step's reduction completed in the graph */
                  SPH_PHASE_N };
 
 /* One executed task of a traced step: its thread, phase, block, times. */

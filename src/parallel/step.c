@@ -388,11 +388,14 @@ static int reduction_consume(struct sph_sim *s, const struct step_reduction *red
   s->ctl.flags = red->flags;
   s->ctl.step = step;
   /* the neighbour lists stay valid while every particle, the walls at
-   * their new positions included, is within skin/2 of xr */
+   * their new positions included, is within skin/2 of xr (else the pair
+   * loops walk the cells until the rebuild: a step that went ahead on the
+   * lists is stale, one that walked the cells is not) */
+  const int lists = s->nlist.valid;
   if (!(2.0 * sqrt(red->disp2_moved) < s->skin)) s->nlist.valid = 0;
   s->v_max = sqrt(red->v2);
   s->a_max = sqrt(red->a2);
-  return red->failed > 0 || 2.0 * sqrt(red->disp2) >= s->skin || !s->nlist.valid;
+  return red->failed > 0 || 2.0 * sqrt(red->disp2) >= s->skin || (lists && !s->nlist.valid);
 }
 
 /* What the reduced values do, with MPI (the main thread, outside the

@@ -25,7 +25,7 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-from h_separation import ROOT, decollement, window  # noqa: E402
+from h_separation import ROOT, append_row, decollement, window  # noqa: E402
 from sandsph.critical_taper import critical_taper, delivered_friction  # noqa: E402
 
 CSV = os.path.join(ROOT, "benchmarks", "accuracy", "results", "flow_rule.csv")
@@ -80,13 +80,7 @@ def row(run, point, seed, path):
                dilatation_pct="%.2f" % dilatation(run),
                particles=tim.get("particles"), steps=tim.get("steps"),
                wall_s="%.0f" % tim.get("wall_s", float("nan")))
-    new = not os.path.exists(path)
-    with open(path, "a", newline="") as f:
-        w = csv.DictWriter(f, FIELDS)
-        if new:
-            w.writeheader()
-        w.writerow(out)
-    print(",".join(str(out[k]) for k in FIELDS))
+    append_row(path, FIELDS, out)
 
 
 def table(path):

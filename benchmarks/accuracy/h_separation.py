@@ -124,13 +124,19 @@ def row(run, series, seed, path):
                on_cone_pct="%.0f" % cone, sxx_syy_low="%.2f" % ratio,
                particles=tim.get("particles"), steps=tim.get("steps"),
                wall_s="%.0f" % tim.get("wall_s", float("nan")))
+    append_row(path, FIELDS, out)
+
+
+def append_row(path, fields, out):
+    """One run's row at the end of the CSV (its header first if new), and
+    on stdout."""
     new = not os.path.exists(path)
     with open(path, "a", newline="") as f:
-        w = csv.DictWriter(f, FIELDS)
+        w = csv.DictWriter(f, fields)
         if new:
             w.writeheader()
         w.writerow(out)
-    print(",".join(str(out[k]) for k in FIELDS))
+    print(",".join(str(out[k]) for k in fields))
 
 
 def points(path, cols):

@@ -27,13 +27,16 @@ enum sph_lanes_isa sph_lanes_isa(void) {
       for (int v = 0; v < SPH_LANES_NISA; v++)
         if (strcmp(want, sph_lanes_isa_names[v]) == 0 && sph_lanes_supported((enum sph_lanes_isa)v))
           return (enum sph_lanes_isa)(chosen = v);
-    /* by default the AVX-512 lanes where the CPU has them, else the scalar
-     * loops: the AVX2 and portable lanes (same bits) ran the quick
-     * shortening scene at 0.86x and 0.92x the scalar loops' speed on this
-     * project's CPU (1.72, 1.85 against 2.01 x 10^6 particle-steps/s; 6.0
-     * with AVX-512); SANDSPH_LANES still picks any of them */
-    if (getenv("SANDSPH_NO_SIMD") == NULL && sph_lanes_supported(SPH_LANES_AVX512))
-      chosen = SPH_LANES_AVX512;
+    /* by default the AVX-512 lanes where the CPU has them, else the AVX2
+     * lanes, else the scalar loops: on this project's CPU the quick
+     * shortening scene (1 thread, CPU time, medians of 3) took 1.16 s with
+     * the AVX2 lanes (the pair loop at W = 4), 1.98 s scalar, 0.77 s
+     * AVX-512; the portable lanes (2.4 s) are slower than the scalar loops.
+     * SANDSPH_LANES still picks any of them (same bits) */
+    if (getenv("SANDSPH_NO_SIMD") == NULL) {
+      if (sph_lanes_supported(SPH_LANES_AVX512)) chosen = SPH_LANES_AVX512;
+      else if (sph_lanes_supported(SPH_LANES_AVX2)) chosen = SPH_LANES_AVX2;
+    }
   }
   return (enum sph_lanes_isa)chosen;
 }

@@ -97,7 +97,8 @@ rates_finish(const struct rates_ctx *c, size_t i, const struct rates_out *a) {
 }
 
 /* The vector variants (rates_<isa>.c): the soil groups g of [g0, g1)
- * whose particles all lie in [begin, end) as 8 lanes, the particles in
+ * whose particles all lie in [begin, end) in lanes (8, or two halves of 4
+ * with avx2), the particles in
  * [begin, end) of the others one by one. Without artificial stress. */
 void rates_groups_portable(const struct rates_ctx *c, size_t g0, size_t g1, size_t begin,
                            size_t end);

@@ -1,19 +1,21 @@
 /* The pair loop of sph/rates.c, written once over lanes (core/lanes.h).
  * No include guard: an instance per inclusion, with
- *   RATES_W    1 (lane type double: the scalar loop, the reference) or
+ *   RATES_W    1 (lane type double: the scalar loop, the reference),
  *              SPH_LANES (lane8: one soil particle of a neighbour-list
- *              group per lane, core/nlist.h)
+ *              group per lane, core/nlist.h) or 4 (lane4: a group as two
+ *              halves of 4 lanes, the avx2 variant: a lane8 there is two
+ *              ymm registers, too many for the 16 it has)
  *   RATES_SFX  the suffix of the instance's names.
  * At W = 1 the instance is rates_one_<sfx> (one particle over its list or
- * the cell walk), at W = 8 rates_groups_<sfx> (the groups of a range), which
- * takes the particles of a group that straddles the range from the W = 1
- * instance named by RATES_SCALAR_SFX. Every lane sums its own neighbours in
+ * the cell walk), at W = 8 or 4 rates_groups_<sfx> (the groups of a range),
+ * which takes the particles of a group that straddles the range from the
+ * W = 1 instance named by RATES_SCALAR_SFX. Every lane sums its own neighbours in
  * its own list order with the same operations; a lane's term is masked
  * off where the scalar loop returns early or skips it (lane_any tests let
  * W = 1 branch as before). The material-point terms of a pair are the
  * D = 2 instance of sph/material_point_dim.h (W = 1: material_point.h's
- * mp_*_2d; W = 8: its lane8 instance mp_*_2d8); here the geometry, the
- * kernel and the wall and contact penalties. */
+ * mp_*_2d; W = 8, 4: its lane8, lane4 instances mp_*_2d8, mp_*_2d4);
+ * here the geometry, the kernel and the wall and contact penalties. */
 #include "sandsph/core/omp_loop.h"
 #define RATES_CAT_(a, b) a##_##b
 #define RATES_CAT(a, b) RATES_CAT_(a, b)
@@ -22,12 +24,22 @@
 #define RL double
 #define RM int
 #define RMP(name) name##_2d /* sph/material_point.h */
-#else
+#elif RATES_W == SPH_LANES
 #define RL lane8
 #define RM lmask8
+#define RLN(name) lane8_##name /* the lane type's own helpers (core/lanes.h) */
 #define RMP(name) name##_2d8
 #include "sandsph/sph/material_point_lane8.h"
+#elif RATES_W == SPH_LANES4
+#define RL lane4
+#define RM lmask4
+#define RLN(name) lane4_##name
+#define RMP(name) name##_2d4
+#include "sandsph/sph/material_point_lane8.h"
+#else
+#error "RATES_W must be 1, SPH_LANES or SPH_LANES4"
 #endif
+_Static_assert(NLIST_LANES % RATES_W == 0, "a list group is whole lane vectors");
 
 /* A lane's own values (particle i); L, D: its record of the corrected
  * scheme (rates_internal.h, sig order), with X = 1 only. */
@@ -148,12 +160,12 @@ RFN(px_pair)(const struct px_ctx *c, const RL xi, const RL yi, RL mm[3], const u
   const RM on = live, wall = p->kind[*j] == sph_kind_wall;
 #else
   unsigned lb = 0, wb = 0;
-  for (int l = 0; l < SPH_LANES; l++)
+  for (int l = 0; l < RATES_W; l++)
     if (j[l] != c->pad) {
       lb |= 1u << l;
       wb |= (unsigned)(p->kind[j[l]] == sph_kind_wall) << l;
     }
-  const RM on = live & lane8_mask_bits(lb), wall = lane8_mask_bits(wb);
+  const RM on = live & RLN(mask_bits)(lb), wall = RLN(mask_bits)(wb);
 #endif
   const RL dx = xi - lane_gather(on, p->x[0], j), dy = yi - lane_gather(on, p->x[1], j);
   const RL r2 = dx * dx + dy * dy;
@@ -236,15 +248,17 @@ RFN(rates_one)(const struct rates_ctx *c, size_t i, const int kt, const int art,
   rates_finish(c, i, &o);
 }
 #else
-/* The SPH_LANES soil particles of group g, one per lane. */
+/* The soil particles of lanes [l0, l0 + W) of group g, one per lane (l0 = 0
+ * at W = 8; 0 and 4, the two halves, at W = 4). */
 static inline __attribute__((always_inline)) void
-RFN(rates_group)(const struct rates_ctx *c, size_t g, const int kt, const int X) {
+RFN(rates_group)(const struct rates_ctx *c, size_t g, const int l0, const int kt, const int X) {
   const struct nlist_groups *gr = &c->nl->soil;
-  const uint32_t *gi = gr->i + (size_t)NLIST_LANES * g;
+  const uint32_t *gi = gr->i + (size_t)NLIST_LANES * g + l0;
   const uint32_t pad = (uint32_t)c->p->n;
   unsigned bits = 0;
-  for (int l = 0; l < SPH_LANES; l++) bits |= (unsigned)(gi[l] != pad) << l;
-  const RM live = lane8_mask_bits(bits);
+  for (int l = 0; l < RATES_W; l++) bits |= (unsigned)(gi[l] != pad) << l;
+  if (!bits) return; /* a half of padding */
+  const RM live = RLN(mask_bits)(bits);
   RL fi[SPH_PD_USED]; /* the lanes' own records: soil, so v, S and c_p are theirs */
   lane_load_fields(c->pd, SPH_PD_N, gi, SPH_PD_USED, fi);
   const RL zero = {0};
@@ -260,8 +274,8 @@ RFN(rates_group)(const struct rates_ctx *c, size_t g, const int kt, const int X)
   }
   struct RFN(rates_sum) u = {{{zero, zero}, {zero, zero}}, {{zero, zero}, {zero, zero}}, {zero, zero}};
   for (size_t row = gr->row[g]; row < gr->row[g + 1]; row++)
-    RFN(rates_pair)(c, &a, &u, gr->j + (size_t)NLIST_LANES * row, live, kt, 0, X);
-  for (int l = 0; l < SPH_LANES; l++) {
+    RFN(rates_pair)(c, &a, &u, gr->j + (size_t)NLIST_LANES * row + l0, live, kt, 0, X);
+  for (int l = 0; l < RATES_W; l++) {
     if (gi[l] == pad) continue;
     const struct rates_out o = {u.l[0][0][l], u.l[0][1][l], u.l[1][0][l], u.l[1][1][l],
                                 u.m[0][0][l], u.m[0][1][l], u.m[1][0][l], u.m[1][1][l],
@@ -271,20 +285,22 @@ RFN(rates_group)(const struct rates_ctx *c, size_t g, const int kt, const int X)
   }
 }
 
-/* The corrected scheme's records of the SPH_LANES soil particles of group g. */
+/* The corrected scheme's records of the soil particles of lanes [l0, l0 + W)
+ * of group g. */
 static inline __attribute__((always_inline)) void
-RFN(px_group)(const struct px_ctx *c, size_t g, const int kt) {
+RFN(px_group)(const struct px_ctx *c, size_t g, const int l0, const int kt) {
   const struct nlist_groups *gr = &c->nl->soil;
-  const uint32_t *gi = gr->i + (size_t)NLIST_LANES * g;
+  const uint32_t *gi = gr->i + (size_t)NLIST_LANES * g + l0;
   unsigned bits = 0;
-  for (int l = 0; l < SPH_LANES; l++) bits |= (unsigned)(gi[l] != c->pad) << l;
-  const RM live = lane8_mask_bits(bits);
+  for (int l = 0; l < RATES_W; l++) bits |= (unsigned)(gi[l] != c->pad) << l;
+  if (!bits) return;
+  const RM live = RLN(mask_bits)(bits);
   const RL xi = lane_gather(live, c->p->x[0], gi), yi = lane_gather(live, c->p->x[1], gi);
   const RL zero = {0};
   RL mm[3] = {zero, zero, zero};
   for (size_t row = gr->row[g]; row < gr->row[g + 1]; row++)
-    RFN(px_pair)(c, xi, yi, mm, gr->j + (size_t)NLIST_LANES * row, live, kt);
-  for (int l = 0; l < SPH_LANES; l++)
+    RFN(px_pair)(c, xi, yi, mm, gr->j + (size_t)NLIST_LANES * row + l0, live, kt);
+  for (int l = 0; l < RATES_W; l++)
     if (gi[l] != c->pad) px_finish(c, gi[l], mm[0][l], mm[1][l], mm[2][l]);
 }
 
@@ -295,7 +311,8 @@ RFN(px_group)(const struct px_ctx *c, size_t g, const int kt) {
     for (size_t g = g0; g < g1; g++) {                                        \
       const uint32_t *gi = c->nl->soil.i + (size_t)NLIST_LANES * g;           \
       if (c->nl->soil.first[g] >= begin && c->nl->soil.last[g] < end) {       \
-        RFN(px_group)(c, g, sph_kernel_##KT);                                 \
+        for (int l0 = 0; l0 < NLIST_LANES; l0 += RATES_W)                      \
+          RFN(px_group)(c, g, l0, sph_kernel_##KT);                            \
       } else {                                                                \
         for (int l = 0; l < NLIST_LANES; l++)                                 \
           if (gi[l] != c->pad && gi[l] >= begin && gi[l] < end)               \
@@ -337,7 +354,8 @@ SPH_KERNELS(RATES_STRADDLE_KT)
     for (size_t g = g0; g < g1; g++) {                                        \
       const uint32_t *gi = c->nl->soil.i + (size_t)NLIST_LANES * g;           \
       if (c->nl->soil.first[g] >= begin && c->nl->soil.last[g] < end) {       \
-        RFN(rates_group)(c, g, sph_kernel_##KT, X);                           \
+        for (int l0 = 0; l0 < NLIST_LANES; l0 += RATES_W) /* W = 4: two halves */ \
+          RFN(rates_group)(c, g, l0, sph_kernel_##KT, X);                      \
       } else {                                                                \
         RFN(rates_straddle_##KT##_##X)(c, gi, begin, end);                    \
       }                                                                       \
@@ -365,6 +383,7 @@ void RFN(rates_groups)(const struct rates_ctx *c, size_t g0, size_t g1, size_t b
 #undef RL
 #undef RM
 #undef RMP
+#undef RLN
 #undef RFN
 #undef RATES_CAT
 #undef RATES_CAT_

@@ -1,5 +1,7 @@
-/* The portable variant of the pair loop (rates_lanes.h at W = 8): generic
- * vectors, lowered to the baseline instruction set of the build. */
+/* The portable variant of the pair loop (rates_lanes.h at W = 4, lane4):
+ * generic vectors, lowered to the baseline instruction set of the build
+ * (SSE2 on x86-64: W = 4 ran the quick shortening scene 3 % faster than
+ * W = 8, fewer spills). */
 #include "sandsph/core/simd.h"
 #if 1
 
@@ -11,7 +13,7 @@
 #undef RATES_W
 #undef RATES_SFX
 
-#define RATES_W SPH_LANES
+#define RATES_W SPH_LANES4
 #define RATES_SFX portable
 #define RATES_SCALAR_SFX scalar_portable
 #include "rates_lanes.h"

@@ -2,9 +2,10 @@
  * partition of unity, zero gradient sum, linear reproduction of the
  * gradient on a square lattice and a jittered one (2D, h = 1.3 dx),
  * normalisation by quadrature, kernel_f against a finite difference, and
- * the 8-lane kernel_f8/w8 (the one source of W and F at lane8, core/lanes.h,
- * here in its portable lowering; tests/unit/test_rates.c checks each
- * instruction set's) against kernel_f/w bit for bit, on every CPU. */
+ * the 8-lane kernel_f8/w8 and 4-lane kernel_f4/w4 (the one source of W and
+ * F at lane8 and lane4, core/lanes.h, here in their portable lowering;
+ * tests/unit/test_rates.c checks each instruction set's) against
+ * kernel_f/w bit for bit, on every CPU. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -124,9 +125,10 @@ static double fd_error(const struct sph_kernel *k) {
   return worst;
 }
 
-/* The vector F and W (kernel_f8_of, kernel_w8_of, used by the vector
- * pair loops) against the scalar ones, bit for bit, on r in [0, 2.2h]
- * (both sides of q = 1 and 2). */
+/* The vector F and W (kernel_f8_of, kernel_w8_of and the lane4 forms
+ * kernel_f4_of, kernel_w4_of on each half, used by the vector pair loops)
+ * against the scalar ones, bit for bit, on r in [0, 2.2h] (both sides of
+ * q = 1 and 2); a lane differing in either form counts once. */
 static long f8_mismatches(const struct sph_kernel *k, int w) {
   long bad = 0;
   for (int s = 0; s < 4000; s++) {
@@ -137,9 +139,16 @@ static long f8_mismatches(const struct sph_kernel *k, int w) {
     memcpy(&rv, r, sizeof rv);
     fv = w ? kernel_w8_of(k->type, k, rv) : kernel_f8_of(k->type, k, rv);
     memcpy(f, &fv, sizeof fv);
+    double f4[8];
+    for (int o = 0; o < 8; o += 4) {
+      lane4 rv4, fv4;
+      memcpy(&rv4, r + o, sizeof rv4);
+      fv4 = w ? kernel_w4_of(k->type, k, rv4) : kernel_f4_of(k->type, k, rv4);
+      memcpy(f4 + o, &fv4, sizeof fv4);
+    }
     for (int l = 0; l < 8; l++) {
       const double g = w ? kernel_w_of(k->type, k, r[l]) : kernel_f_of(k->type, k, r[l]);
-      if (memcmp(&g, &f[l], sizeof g) != 0) bad++;
+      if (memcmp(&g, &f[l], sizeof g) != 0 || memcmp(&g, &f4[l], sizeof g) != 0) bad++;
     }
   }
   return bad;
@@ -225,8 +234,8 @@ int main(void) {
     check(kernel_w(&k, k.support) == 0.0 && kernel_f(&k, k.support) == 0.0,
           "W and f vanish at r = 2h (1 = yes)", 1.0, 1.0);
     const long bad = f8_mismatches(&k, 0), badw = f8_mismatches(&k, 1);
-    check(bad == 0, "kernel_f8 == kernel_f bit for bit (32000 r; mismatches)", (double)bad, 0.0);
-    check(badw == 0, "kernel_w8 == kernel_w bit for bit (32000 r; mismatches)", (double)badw, 0.0);
+    check(bad == 0, "kernel_f8, kernel_f4 == kernel_f bit for bit (32000 r; mismatches)", (double)bad, 0.0);
+    check(badw == 0, "kernel_w8, kernel_w4 == kernel_w bit for bit (32000 r; mismatches)", (double)badw, 0.0);
   }
   if (failures) {
     printf("test_kernel: %d check(s) FAILED\n", failures);

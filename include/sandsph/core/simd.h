@@ -1,9 +1,9 @@
 /* Vector loops, chosen at run time. A loop written once over lanes
  * (core/lanes.h) is compiled for each instruction set, the variants of
  * enum sph_lanes_isa; sph_lanes_isa() says which one runs: AVX-512 where
- * the CPU has it, else the scalar loop (the AVX2 and portable lanes were
- * measured slower than it, src/core/simd.c), or the scalar loop when the
- * environment variable
+ * the CPU has it, else AVX2 where it has that, else the scalar loop (the
+ * portable lanes were measured slower than it, src/core/simd.c), or the
+ * scalar loop when the environment variable
  * SANDSPH_NO_SIMD (any value) is set, or the one SANDSPH_LANES names
  * (scalar, portable, avx2, avx512; where supported). Every lane does the operations of
  * the scalar loop in the same order (IEEE +, -, *, /, sqrt are exact per

@@ -1,6 +1,7 @@
 /* Cubic B-spline (Monaghan 1992), support 2h. W and F written once over
- * lanes (core/lanes.h): kernel.h includes this file twice, KERNEL_L =
- * double (kernel_cubic_spline_w, _f) and lane8 (_w8, _f8). */
+ * lanes (core/lanes.h): kernel.h includes this file three times, KERNEL_L
+ * = double (kernel_cubic_spline_w, _f), lane8 (_w8, _f8) and lane4 (_w4,
+ * _f4). */
 #ifndef SANDSPH_KERNEL_CUBIC_SPLINE_H
 #define SANDSPH_KERNEL_CUBIC_SPLINE_H
 static inline double kernel_cubic_spline_sigma(int dim) {

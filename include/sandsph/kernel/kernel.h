@@ -32,10 +32,11 @@ enum sph_kernel_type {
 };
 
 /* W and F of a kernel are written once over lanes (core/lanes.h): each
- * kernel header is included twice, for KERNEL_L = double (kernel_<name>_w,
- * _f: the scalar loops and set-up code) and KERNEL_L = lane8
- * (kernel_<name>_w8, _f8: the vector pair loops, 8 distances at once,
- * lowered to the instruction set of the loop that inlines them). Lane by
+ * kernel header is included three times, for KERNEL_L = double (kernel_<name>_w,
+ * _f: the scalar loops and set-up code), KERNEL_L = lane8
+ * (kernel_<name>_w8, _f8: the vector pair loops, 8 distances at once) and
+ * lane4 (_w4, _f4: the avx2 pair loop, 4 at once), lowered to the
+ * instruction set of the loop that inlines them. Lane by
  * lane the same operations, so the same bits (tests/unit/test_kernel.c). */
 #include "sandsph/core/lanes.h"
 
@@ -46,6 +47,11 @@ enum sph_kernel_type {
 #undef KERNEL_FN
 #define KERNEL_L lane8
 #define KERNEL_FN(name) name##8
+#include "sandsph/kernel/kernel_headers.h"
+#undef KERNEL_L
+#undef KERNEL_FN
+#define KERNEL_L lane4 /* _w4, _f4: the avx2 pair loop's 4 lanes */
+#define KERNEL_FN(name) name##4
 #include "sandsph/kernel/kernel_headers.h"
 #undef KERNEL_L
 #undef KERNEL_FN
@@ -95,11 +101,29 @@ kernel_w8_of(int type, const struct sph_kernel *k, lane8 r) {
   }
   return (lane8){0};
 }
+static inline __attribute__((always_inline)) lane4
+kernel_f4_of(int type, const struct sph_kernel *k, lane4 r) {
+  switch (type) {
+#define SPH_KERNEL_F4(name) case sph_kernel_##name: return kernel_##name##_f4(k, r);
+    SPH_KERNELS(SPH_KERNEL_F4)
+#undef SPH_KERNEL_F4
+  }
+  return (lane4){0};
+}
+static inline __attribute__((always_inline)) lane4
+kernel_w4_of(int type, const struct sph_kernel *k, lane4 r) {
+  switch (type) {
+#define SPH_KERNEL_W4(name) case sph_kernel_##name: return kernel_##name##_w4(k, r);
+    SPH_KERNELS(SPH_KERNEL_W4)
+#undef SPH_KERNEL_W4
+  }
+  return (lane4){0};
+}
 /* The lane-generic forms, for loop sources written over lanes. */
 #define kernel_f_lanes(type, k, r) \
-  _Generic((r), double: kernel_f_of, lane8: kernel_f8_of)(type, k, r)
+  _Generic((r), double: kernel_f_of, lane8: kernel_f8_of, lane4: kernel_f4_of)(type, k, r)
 #define kernel_w_lanes(type, k, r) \
-  _Generic((r), double: kernel_w_of, lane8: kernel_w8_of)(type, k, r)
+  _Generic((r), double: kernel_w_of, lane8: kernel_w8_of, lane4: kernel_w4_of)(type, k, r)
 
 /* A pair loop instantiated per kernel: define KERNEL_DISPATCH_BODY(KT)
  * (the loop, with KT the kernel type as a constant), then

@@ -1,7 +1,7 @@
 /* Wendland C2 kernel (support 2h): W = sigma/h^d (1 - q/2)^4 (2q + 1).
  * W and F written once over lanes (core/lanes.h): kernel.h includes this
- * file twice, KERNEL_L = double (kernel_wendland_c2_w, _f) and lane8
- * (_w8, _f8). */
+ * file three times, KERNEL_L = double (kernel_wendland_c2_w, _f), lane8
+ * (_w8, _f8) and lane4 (_w4, _f4). */
 #ifndef SANDSPH_KERNEL_WENDLAND_C2_H
 #define SANDSPH_KERNEL_WENDLAND_C2_H
 static inline double kernel_wendland_c2_sigma(int dim) {

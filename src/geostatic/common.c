@@ -27,8 +27,9 @@ void geostatic_residual(struct sph_sim *s, double *a_rms, double *a_max) {
   const struct walls_extrapolate_in wx = walls_extrapolate_input(s);
   walls_extrapolate(&wx, b, e);
   halo_exchange(s, halo_walls);
-  sph_rates_prepare(s, 0, p->n);
-  sph_rates_compute(s, b, e);
+  const struct sph_rates_in ri = sph_rates_input(s);
+  sph_rates_prepare(&ri, 0, p->n);
+  sph_rates_compute(&ri, b, e);
   double amax = 0.0;
   for (size_t i = b; i < e; i++) {
     if (p->kind[i] != sph_kind_soil) continue;

@@ -423,7 +423,8 @@ void halo_rebuild_from(struct sph_sim *s, int keep_reference) {
   index_links(s, old_to_new);
   free(old_to_new);
   s->rebuilds++;
-  sph_rates_reserve(s);
+  const struct sph_rates_in ri = sph_rates_input(s);
+  sph_rates_reserve(&ri);
   /* 7. the neighbour lists of the new order, valid while every particle is
    * within skin/2 of xr (rounding margin on the radius); with a restart's
    * kept reference that is checked here */

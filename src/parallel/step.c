@@ -70,7 +70,7 @@ void step_free(struct sph_sim *s) {
   free(tk->trace);
   memset(tk, 0, sizeof *tk);
   nlist_free(&s->nlist);
-  sph_rates_free(s);
+  sph_rates_free(&s->pd);
 }
 
 /* A NaN, an Inf or a soil particle outside the domain, or a wall driven
@@ -297,16 +297,18 @@ static void prepare_block(struct sph_sim *s, int k) {
   block_range(s, k, &b, &e);
   const struct walls_extrapolate_in wx = walls_extrapolate_input(s);
   walls_extrapolate(&wx, b, e);
-  artificial_stress_compute(s, b, e);
-  sph_rates_prepare(s, b, e);
+  const struct sph_rates_in ri = sph_rates_input(s);
+  artificial_stress_compute(&ri, b, e);
+  sph_rates_prepare(&ri, b, e);
   task_stop(s, c, SPH_PHASE_PREPARE, k, 1);
 }
 
 /* The ghosts' pair data, once the wall halo has brought their walls'
  * extrapolated stresses. */
 static void prepare_ghosts(struct sph_sim *s) {
-  artificial_stress_compute(s, sim_owned_end(s), s->p.n);
-  sph_rates_prepare(s, sim_owned_end(s), s->p.n);
+  const struct sph_rates_in ri = sph_rates_input(s);
+  artificial_stress_compute(&ri, sim_owned_end(s), s->p.n);
+  sph_rates_prepare(&ri, sim_owned_end(s), s->p.n);
 }
 
 /* A halo in flight is progressed by a task that tests it (MPI_Testall)
@@ -350,7 +352,8 @@ static void rates_block(struct sph_sim *s, int k) {
   struct task_clock c = task_start();
   size_t b, e;
   block_range(s, k, &b, &e);
-  sph_rates_compute(s, b, e);
+  const struct sph_rates_in ri = sph_rates_input(s);
+  sph_rates_compute(&ri, b, e);
   task_stop(s, c, SPH_PHASE_RATES, k, 1);
 }
 
@@ -663,9 +666,10 @@ double step_advance(struct sph_sim *s, int time_runs) {
     double t2 = MPI_Wtime();
     halo_exchange(s, halo_walls);
     t_halo = (t1 - t0) + (MPI_Wtime() - t2);
-    artificial_stress_compute(s, 0, p->n);
-    sph_rates_prepare(s, 0, p->n);
-    sph_rates_compute(s, b, e);
+    const struct sph_rates_in ri = sph_rates_input(s);
+    artificial_stress_compute(&ri, 0, p->n);
+    sph_rates_prepare(&ri, 0, p->n);
+    sph_rates_compute(&ri, b, e);
     const struct sph_advance_in in = integrator_input(s);
     s->integrator->advance(&in, b, e);
     block_finish(s, b, e, tk->t_new, mx[0], &bad[0]);

@@ -135,8 +135,9 @@ static void prepare(struct sph_sim *s) {
   const struct walls_extrapolate_in wx = walls_extrapolate_input(s);
   walls_extrapolate(&wx, b, e);
   halo_exchange(s, halo_walls);
-  artificial_stress_compute(s, 0, s->p.n);
-  sph_rates_prepare(s, 0, s->p.n);
+  const struct sph_rates_in ri = sph_rates_input(s);
+  artificial_stress_compute(&ri, 0, s->p.n);
+  sph_rates_prepare(&ri, 0, s->p.n);
 }
 
 void wall_forces_compute(struct sph_sim *s, struct sph_diagnostics *d) {

@@ -10,10 +10,10 @@
 /* Gray-Monaghan R from the stress of the particles [begin, end): for a
  * block right after its wall stresses are extrapolated, for the ghosts
  * once the wall halo is in. */
-void artificial_stress_compute(struct sph_sim *s, size_t begin, size_t end) {
-  struct sph_particles *p = &s->p;
-  const double eps = s->cfg.as_epsilon;
-  if (!s->cfg.artificial_stress) return;
+void artificial_stress_compute(const struct sph_rates_in *in, size_t begin, size_t end) {
+  struct sph_particles *p = in->p;
+  const double eps = in->cfg->as_epsilon;
+  if (!in->cfg->artificial_stress) return;
   SPH_PARALLEL_FOR("omp parallel for schedule(static)",
   for (size_t i = begin; i < end; i++) {
     const double sig[6] = {p->sig[0][i], p->sig[1][i], p->sig[2][i],

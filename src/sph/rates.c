@@ -39,15 +39,15 @@
 #undef RATES_SFX
 
 /* The corrected scheme's records, after the pair records (NULL: off). */
-static double *px_records(const struct sph_sim *s) {
-  return rates_corrected(&s->cfg) ? s->pd.rec + SPH_PD_N * s->pd.cap : NULL;
+static double *px_records(const struct sph_rates_in *in) {
+  return rates_corrected(in->cfg) ? in->pd->rec + SPH_PD_N * in->pd->cap : NULL;
 }
 
-void sph_rates_reserve(struct sph_sim *s) {
-  struct sph_pair_data *pd = &s->pd;
-  const size_t n = s->p.n;
-  const int corrected = rates_corrected(&s->cfg);
-  if (corrected && s->nranks > 1)
+void sph_rates_reserve(const struct sph_rates_in *in) {
+  struct sph_pair_data *pd = in->pd;
+  const size_t n = in->p->n;
+  const int corrected = rates_corrected(in->cfg);
+  if (corrected && in->nranks > 1)
     sph_error("[sph] momentum_correction and hourglass run on one rank: the ghosts' "
               "correction matrices and strain rates are not exchanged between ranks");
   const size_t row = SPH_PD_N + (corrected ? SPH_PX_N : 0); /* doubles per particle */
@@ -63,7 +63,7 @@ void sph_rates_reserve(struct sph_sim *s) {
   for (int f = 0; f < SPH_PD_N; f++) q[f] = 0.0;
   q[PD_X] = q[PD_Y] = 1e300;
   if (corrected)
-    for (int f = 0; f < SPH_PX_N; f++) px_records(s)[SPH_PX_N * n + f] = 0.0;
+    for (int f = 0; f < SPH_PX_N; f++) px_records(in)[SPH_PX_N * n + f] = 0.0;
 }
 
 /* The scalar instance of the corrected scheme's pass (rates_lanes.h). */
@@ -83,11 +83,11 @@ void px_one(const struct px_ctx *c, size_t i) {
  * step. Reads positions, masses and densities only: those of the step's
  * start. Over the list groups in lanes where the rates run in lanes: the
  * same sums in the same order, the same bits. */
-static void px_records_fill(struct sph_sim *s, size_t begin, size_t end) {
-  const struct px_ctx c = {.p = &s->p, .k = &s->kern, .g = &s->grid,
-                           .nl = s->nlist.valid ? &s->nlist : NULL, .px = px_records(s),
-                           .supp2 = s->kern.support * s->kern.support,
-                           .vw = s->spacing * s->spacing, .pad = (uint32_t)s->p.n};
+static void px_records_fill(const struct sph_rates_in *in, size_t begin, size_t end) {
+  const struct px_ctx c = {.p = in->p, .k = in->kern, .g = in->grid,
+                           .nl = in->nlist, .px = px_records(in),
+                           .supp2 = in->kern->support * in->kern->support,
+                           .vw = in->spacing * in->spacing, .pad = (uint32_t)in->p->n};
   const enum sph_lanes_isa isa = sph_lanes_isa();
   if (c.nl && isa != SPH_LANES_SCALAR) {
     size_t g0, g1;
@@ -106,34 +106,34 @@ SPH_PARALLEL_FOR("omp parallel for schedule(dynamic, 64)",
 
 /* The ghosts of [begin, end) take their owners' records: the links to
  * this rank (periodic images), whose lists pair them in gid order. */
-static void px_ghosts(struct sph_sim *s, size_t begin, size_t end) {
-  double *px = px_records(s);
-  for (int k = 0; k < s->par.halo.nlinks; k++) {
-    const struct sph_halo_link *l = &s->par.halo.link[k];
-    if (l->rank != s->rank || l->nsend != l->nrecv)
+static void px_ghosts(const struct sph_rates_in *in, size_t begin, size_t end) {
+  double *px = px_records(in);
+  for (int k = 0; k < in->halo->nlinks; k++) {
+    const struct sph_halo_link *l = &in->halo->link[k];
+    if (l->rank != in->rank || l->nsend != l->nrecv)
       sph_error("internal: the corrected scheme's ghosts need the halo's own-rank links");
     for (size_t q = 0; q < l->nrecv; q++) {
       const size_t g = l->recv[q], o = l->send[q];
       if (g < begin || g >= end) continue;
-      if (s->p.gid[g] != s->p.gid[o]) sph_error("internal: ghost %zu is not the image of %zu", g, o);
+      if (in->p->gid[g] != in->p->gid[o]) sph_error("internal: ghost %zu is not the image of %zu", g, o);
       memcpy(px + SPH_PX_N * g, px + SPH_PX_N * o, SPH_PX_N * sizeof(double));
     }
   }
 }
 
-void sph_rates_free(struct sph_sim *s) {
-  free(s->pd.rec);
-  s->pd = (struct sph_pair_data){0};
+void sph_rates_free(struct sph_pair_data *pd) {
+  free(pd->rec);
+  *pd = (struct sph_pair_data){0};
 }
 
-void sph_rates_prepare(struct sph_sim *s, size_t begin, size_t end) {
-  struct sph_particles *p = &s->p;
-  double *rec = s->pd.rec;
+void sph_rates_prepare(const struct sph_rates_in *in, size_t begin, size_t end) {
+  struct sph_particles *p = in->p;
+  double *rec = in->pd->rec;
   /* an owned wall particle with no soil within the list radius is in no
    * soil's list: while the lists are valid nobody reads its record */
-  const struct sph_nlist *nl = s->nlist.valid ? &s->nlist : NULL;
-  if (end > p->n || p->n + 1 > s->pd.cap)
-    sph_error("sph_rates_prepare: %zu particles, room for %zu", p->n, s->pd.cap);
+  const struct sph_nlist *nl = in->nlist;
+  if (end > p->n || p->n + 1 > in->pd->cap)
+    sph_error("sph_rates_prepare: %zu particles, room for %zu", p->n, in->pd->cap);
 SPH_PARALLEL_FOR("omp parallel for schedule(static)",
   for (size_t j = begin; j < end; j++) {
     double *q = rec + SPH_PD_N * j;
@@ -150,42 +150,44 @@ SPH_PARALLEL_FOR("omp parallel for schedule(static)",
     q[PD_SXY] = p->sig[S_XY][j] * jr2;
     q[PD_M] = p->mass[j];
     q[PD_RHO] = rhoj;
-    q[PD_CP] = wall ? 0.0 : s->mat[p->material[j]].c_p;
+    q[PD_CP] = wall ? 0.0 : in->mat[p->material[j]].c_p;
     q[PD_WALL] = wall ? 1.0 : 0.0;
   });
-  double *px = px_records(s);
+  double *px = px_records(in);
   if (!px) return;
-  const size_t oe = sim_owned_end(s) < end ? sim_owned_end(s) : end;
-  if (oe > begin) px_records_fill(s, begin, oe);
-  if (end > sim_owned_end(s)) px_ghosts(s, begin > sim_owned_end(s) ? begin : sim_owned_end(s), end);
+  const size_t owned_end = in->owned_end;
+  const size_t oe = owned_end < end ? owned_end : end;
+  if (oe > begin) px_records_fill(in, begin, oe);
+  if (end > owned_end) px_ghosts(in, begin > owned_end ? begin : owned_end, end);
 }
 
-void sph_rates_compute(struct sph_sim *s, size_t begin, size_t end) {
-  const struct sph_kernel *k = &s->kern;
+void sph_rates_compute(const struct sph_rates_in *in, size_t begin, size_t end) {
+  const struct sph_kernel *k = in->kern;
+  const struct sph_config *cfg = in->cfg;
   const double h = k->h;
   /* penalty against wall penetration, only below 0.75 spacing (on the
    * lattice soil and walls sit one spacing apart, so it is idle there) */
-  const double rep_r0 = 0.75 * s->spacing;
+  const double rep_r0 = 0.75 * in->spacing;
   /* and against soil pairs merging where walls crush them (a pair closer
    * than 0.3 spacing is ~10x the sand's density: never met in a flow) */
-  const double con_r0 = 0.3 * s->spacing;
+  const double con_r0 = 0.3 * in->spacing;
   struct rates_ctx c = {
-      .s = s, .p = &s->p, .g = &s->grid, .k = k,
-      .nl = s->nlist.valid ? &s->nlist : NULL, .pd = s->pd.rec,
+      .mat = in->mat, .p = in->p, .g = in->grid, .k = k,
+      .nl = in->nlist, .pd = in->pd->rec,
       .supp2 = k->support * k->support, .h = h,
-      .av_a = s->cfg.av_alpha, .av_b = s->cfg.av_beta, .eta2 = 0.01 * h * h,
-      .as_n = s->cfg.as_n, .w_dx = kernel_w(k, s->spacing),
-      .gx = s->g[0], .gy = s->g[1], .damp = s->damping,
+      .av_a = cfg->av_alpha, .av_b = cfg->av_beta, .eta2 = 0.01 * h * h,
+      .as_n = cfg->as_n, .w_dx = kernel_w(k, in->spacing),
+      .gx = in->g[0], .gy = in->g[1], .damp = in->damping,
       .rep_r0 = rep_r0, .rep_r02 = rep_r0 * rep_r0,
-      .rep_k = s->cfg.wall_repulsion * s->c_max * s->c_max / s->spacing,
+      .rep_k = cfg->wall_repulsion * in->c_max * in->c_max / in->spacing,
       .con_r0 = con_r0, .con_r02 = con_r0 * con_r0,
-      .con_k = s->cfg.soil_repulsion * s->c_max * s->c_max / s->spacing,
-      .bonet_lok = s->cfg.bonet_lok,
-      .mc = s->cfg.momentum_correction, .hg = s->cfg.hourglass, .px = px_records(s)};
+      .con_k = cfg->soil_repulsion * in->c_max * in->c_max / in->spacing,
+      .bonet_lok = cfg->bonet_lok,
+      .mc = cfg->momentum_correction, .hg = cfg->hourglass, .px = px_records(in)};
   c.rep = c.rep_k > 0.0;
   c.con = c.con_k > 0.0;
   const enum sph_lanes_isa isa = sph_lanes_isa();
-  if (c.nl && !s->cfg.artificial_stress && isa != SPH_LANES_SCALAR) {
+  if (c.nl && !cfg->artificial_stress && isa != SPH_LANES_SCALAR) {
     size_t g0, g1;
     nlist_group_range(&c.nl->soil, begin, end, &g0, &g1);
     switch (isa) { /* the variant is chosen here, once per call */
@@ -202,9 +204,9 @@ void sph_rates_compute(struct sph_sim *s, size_t begin, size_t end) {
                    for (size_t i = begin; i < end; i++) rates_one_scalar(&c, i, KT, ART, X);)
 #define KERNEL_DISPATCH_BODY(KT)                                              \
   if (c.px) {                                                                 \
-    if (s->cfg.artificial_stress) { RATES_LOOP(KT, 1, 1); } else { RATES_LOOP(KT, 0, 1); } \
+    if (cfg->artificial_stress) { RATES_LOOP(KT, 1, 1); } else { RATES_LOOP(KT, 0, 1); } \
   } else {                                                                    \
-    if (s->cfg.artificial_stress) { RATES_LOOP(KT, 1, 0); } else { RATES_LOOP(KT, 0, 0); } \
+    if (cfg->artificial_stress) { RATES_LOOP(KT, 1, 0); } else { RATES_LOOP(KT, 0, 0); } \
   }
   KERNEL_DISPATCH(c.k->type)
 #undef KERNEL_DISPATCH_BODY

@@ -16,12 +16,12 @@ _Static_assert(SPH_PD_USED <= SPH_PD_N && SPH_PD_N % 8 == 0,
 
 /* The constants of one call, computed once. */
 struct rates_ctx {
-  struct sph_sim *s;
+  const struct sph_material *mat;
   struct sph_particles *p;
   const struct sph_grid *g;
   const struct sph_nlist *nl; /* NULL: the cell walk */
   const struct sph_kernel *k;
-  const double *pd;           /* pair data records (s->pd) */
+  const double *pd;           /* pair data records (in->pd) */
   double supp2, h, av_a, av_b, eta2, as_n, w_dx, gx, gy, damp;
   double rep_r0, rep_r02, rep_k;
   double con_r0, con_r02, con_k; /* soil-soil contact penalty */

@@ -221,7 +221,6 @@ RFN(px_one)(const struct px_ctx *c, size_t i, const int kt) {
 static inline __attribute__((always_inline)) void
 RFN(rates_one)(const struct rates_ctx *c, size_t i, const int kt, const int art,
                const int X) {
-  struct sph_sim *s = c->s;
   struct sph_particles *p = c->p;
   if (p->kind[i] != sph_kind_soil) return;
   struct RFN(rates_own) a;
@@ -231,7 +230,7 @@ RFN(rates_one)(const struct rates_ctx *c, size_t i, const int kt, const int art,
   const double ir2 = 1.0 / (a.rhoi * a.rhoi);
   a.Sxx = p->sig[S_XX][i] * ir2; a.Syy = p->sig[S_YY][i] * ir2;
   a.Sxy = p->sig[S_XY][i] * ir2;
-  a.ci = s->mat[p->material[i]].c_p;
+  a.ci = c->mat[p->material[i]].c_p;
   a.Rxi = a.Ryi = a.Rxyi = 0;
   if (art) { a.Rxi = p->as[0][i]; a.Ryi = p->as[1][i]; a.Rxyi = p->as[2][i]; }
   if (X) {

@@ -67,7 +67,7 @@ static void setup(struct sph_sim *s, int mc, double hg, double jitter) {
     }
   grid_sort_particles(&s->grid, p);
   p->n_owned = p->n;
-  sph_rates_reserve(s);
+  sph_rates_reserve(SPH_RATES_IN(s));
 }
 
 static void rates(struct sph_sim *s) {
@@ -76,14 +76,14 @@ static void rates(struct sph_sim *s) {
   nlist_build(&s->nlist, &s->grid, p, 0, p->n, (s->kern.support + s->skin) * (1 + 1e-6),
               s->kern.support);
   s->nlist.valid = 1;
-  sph_rates_prepare(s, 0, p->n);
-  sph_rates_compute(s, 0, p->n);
+  sph_rates_prepare(SPH_RATES_IN(s), 0, p->n);
+  sph_rates_compute(SPH_RATES_IN(s), 0, p->n);
   sph_lanes_force(SPH_LANES_NISA);
 }
 
 static void done(struct sph_sim *s) {
   nlist_free(&s->nlist);
-  sph_rates_free(s);
+  sph_rates_free(&s->pd);
   grid_free(&s->grid);
   particles_free(&s->p);
 }

@@ -117,7 +117,7 @@ static void patch(struct sph_sim *s, int kernel, int art) {
     }
   grid_sort_particles(&s->grid, p);
   p->n_owned = p->n;
-  sph_rates_reserve(s);
+  sph_rates_reserve(SPH_RATES_IN(s));
   s->nlist.valid = 0; /* the cell walk: test_rates has the lists and lanes equal to it */
 }
 
@@ -178,9 +178,9 @@ static void test_rates_2d(void) {
       sph_lanes_force(SPH_LANES_SCALAR);
       const struct walls_extrapolate_in wx = walls_extrapolate_input(&s);
       walls_extrapolate(&wx, 0, p->n);
-      artificial_stress_compute(&s, 0, p->n);
-      sph_rates_prepare(&s, 0, p->n);
-      sph_rates_compute(&s, 0, p->n);
+      artificial_stress_compute(SPH_RATES_IN(&s), 0, p->n);
+      sph_rates_prepare(SPH_RATES_IN(&s), 0, p->n);
+      sph_rates_compute(SPH_RATES_IN(&s), 0, p->n);
       sph_lanes_force(SPH_LANES_NISA);
       size_t nsoil = 0, differ = 0, rdiffer = 0, tensile = 0;
       for (size_t i = 0; i < p->n; i++) {
@@ -213,7 +213,7 @@ static void test_rates_2d(void) {
               "artificial stress: mp_artificial_stress_2d == artificial_stress_compute",
               (double)rdiffer, 0);
       }
-      sph_rates_free(&s);
+      sph_rates_free(&s.pd);
       grid_free(&s.grid);
       particles_free(&s.p);
     }

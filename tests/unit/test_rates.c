@@ -90,7 +90,7 @@ static void setup(struct sph_sim *s, int kernel) {
     for (int q = 0; q < 4; q++) p->l[q][i] = p->kind[i] == sph_kind_soil ? sin(0.7 * i + q) : 0.0;
   grid_sort_particles(&s->grid, p);
   p->n_owned = p->n;
-  sph_rates_reserve(s);
+  sph_rates_reserve(SPH_RATES_IN(s));
 }
 
 /* rates and extrapolation of every particle; the results in out */
@@ -104,8 +104,8 @@ static void run(struct sph_sim *s, int lists, enum sph_lanes_isa isa, double *ou
   const size_t b = sim_owned_begin(s), e = sim_owned_end(s);
   const struct walls_extrapolate_in wx = walls_extrapolate_input(s);
   walls_extrapolate(&wx, b, e);
-  sph_rates_prepare(s, 0, p->n);
-  sph_rates_compute(s, b, e);
+  sph_rates_prepare(SPH_RATES_IN(s), 0, p->n);
+  sph_rates_compute(SPH_RATES_IN(s), b, e);
   size_t k = 0;
   for (size_t i = 0; i < p->n; i++) {
     const double v[] = {p->l[0][i], p->l[1][i], p->l[2][i], p->l[3][i], p->drho[i],
@@ -235,7 +235,7 @@ int main(void) {
       failures += !ok;
     }
     nlist_free(&s.nlist);
-    sph_rates_free(&s);
+    sph_rates_free(&s.pd);
     grid_free(&s.grid);
     particles_free(&s.p);
   }

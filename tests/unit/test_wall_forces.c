@@ -79,11 +79,11 @@ static void check_scene(const char *path, int art) {
   const struct walls_extrapolate_in wx = walls_extrapolate_input(s);
   walls_extrapolate(&wx, b, e);
   halo_exchange(s, halo_walls);
-  artificial_stress_compute(s, 0, p->n);
-  sph_rates_prepare(s, 0, p->n);
+  artificial_stress_compute(SPH_RATES_IN(s), 0, p->n);
+  sph_rates_prepare(SPH_RATES_IN(s), 0, p->n);
   const size_t n = p->n;
   double *a0 = malloc(2 * n * sizeof(double)), *a1 = malloc(2 * n * sizeof(double));
-  sph_rates_compute(s, b, e);
+  sph_rates_compute(SPH_RATES_IN(s), b, e);
   memcpy(a0, p->a[0], n * sizeof(double));
   memcpy(a0 + n, p->a[1], n * sizeof(double));
   /* terms the scene must have: soil-wall pairs within the repulsion
@@ -112,7 +112,7 @@ static void check_scene(const char *path, int art) {
         rec[SPH_PD_N * j + PD_X] = rec[SPH_PD_N * j + PD_Y] = 1e300;
         nk++;
       }
-    sph_rates_compute(s, b, e);
+    sph_rates_compute(SPH_RATES_IN(s), b, e);
     memcpy(a1, p->a[0], n * sizeof(double));
     memcpy(a1 + n, p->a[1], n * sizeof(double));
     nk = 0;

@@ -10,6 +10,7 @@
 # taper_weak_dx_fine taper_coulomb shortening_coulomb
 # taper_long spoint_long_dx taper_series_fine taper_weak_fine taper_changes2
 # taper_nominal taper_av2_cfl qs_auto qs_scatter spoint_dx spoint_weak_freeslip spoint_long_dx_fine
+# spoint_long_ensemble (SEEDS="1 2 3 4")
 # (see below). Wall times
 # are printed and kept in runs/accuracy/<name>/timings.json.
 set -euo pipefail
@@ -118,6 +119,16 @@ for what in "${@:-taper_dx}"; do
     run spoint_long_dx0.00125_quick config/spoint_long_paper.ini "${Q[@]}"
     run spoint_long_weak_dx0.00125_quick config/spoint_long_weak_paper.ini "${Q[@]}" \
         --set material.weak_base.young=2e5 ;;
+  spoint_long_ensemble)   # issue 29 item 5: Table 2's double-length S-points at 1.25 mm as
+    # ensembles of 4 (lattice jitter, seeds ${SEEDS:-1 2 3 4}), quick E and V as spoint_long_dx
+    Q=(--set "wall.film.velocity=-0.02 0" --set "wall.mobile.velocity=-0.02 0"
+       --set material.quartz_sand.young=2e5 --set particles.jitter=0.05)
+    for seed in ${SEEDS:-1 2 3 4}; do
+      run spoint_long_dx0.00125_quick_s$seed config/spoint_long_paper.ini "${Q[@]}" \
+          --set particles.jitter_seed=$seed
+      run spoint_long_weak_dx0.00125_quick_s$seed config/spoint_long_weak_paper.ini "${Q[@]}" \
+          --set material.weak_base.young=2e5 --set particles.jitter_seed=$seed
+    done ;;
   qs_auto)   # [run] quasi_static = auto against 4x smaller V and 4x larger E (all targets / 4),
     # and a 2.8x faster choice (targets x 2), at 2.5 mm from the paper's E (issue 13)
     A=(--set run.quasi_static=auto --set material.quartz_sand.young=5e6)

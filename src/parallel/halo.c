@@ -217,14 +217,22 @@ static int ring_box(const struct sph_sim *s, int from, int to, int wrap, int box
   return 1;
 }
 
-static const struct sph_particles *sort_p; /* qsort has no context argument */
+/* A list of particle indices in gid order (gids are unique, so the order is
+ * total): sorted as (gid, index) pairs, since qsort passes no context. */
+struct gid_index {
+  int64_t gid;
+  size_t i;
+};
 static int by_gid(const void *a, const void *b) {
-  const int64_t x = sort_p->gid[*(const size_t *)a], y = sort_p->gid[*(const size_t *)b];
+  const int64_t x = ((const struct gid_index *)a)->gid, y = ((const struct gid_index *)b)->gid;
   return (x > y) - (x < y);
 }
 static void sort_by_gid(const struct sph_particles *p, size_t *v, size_t n) {
-  sort_p = p;
-  qsort(v, n, sizeof *v, by_gid);
+  struct gid_index *t = sph_malloc((n + 1) * sizeof *t);
+  for (size_t k = 0; k < n; k++) t[k] = (struct gid_index){p->gid[v[k]], v[k]};
+  qsort(t, n, sizeof *t, by_gid);
+  for (size_t k = 0; k < n; k++) v[k] = t[k].i;
+  free(t);
 }
 
 /* The wall particles of a list, in its order. */

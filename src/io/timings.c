@@ -68,7 +68,7 @@ static double *gather_threads(struct sph_sim *s, int *nt_max) {
  * testing, unpacking; a blocking wait only where the poll gave up),
  * reduction = the step's Allreduce (waiting for the slowest rank
  * included; with [parallel] overlap_reduction what is left of it: its
- * start, its poll, a settle's wait; steps_overlapped: the steps that went
+ * start, its completing task, a settle's wait; steps_overlapped: the steps that went
  * ahead during the previous step's reduction, steps_redone: those done
  * again after it found the lists stale), compute = the rest of the step, rebuild = neighbour
  * rebuilds, migration and re-splits; per rank and thread, the seconds in
